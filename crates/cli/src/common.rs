@@ -1,0 +1,149 @@
+//! Options shared by several subcommands.
+
+use haulride::comfort::{ExposureSettings, Weighting};
+use haulride::error::{Error, Result};
+use haulride::input::design::Design;
+use haulride::input::truck::TruckSpec;
+use std::path::PathBuf;
+
+/// `--truck` and `--design`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct TruckArgs {
+    /// Truck description (TOML); default: the built-in CAT 775 preset.
+    #[arg(long, value_name = "FILE")]
+    pub truck: Option<PathBuf>,
+    /// Strut design (JSON object with any of P_g0f_kpa, P_g0r_kpa, V_g0f_l,
+    /// V_g0r_l, D_ballf_mm, D_ballr_mm, D_dvf_mm, D_dvr_mm).
+    #[arg(long, value_name = "FILE.json")]
+    pub design: Option<PathBuf>,
+}
+
+impl TruckArgs {
+    /// The truck with the design applied.
+    pub fn load(&self) -> Result<TruckSpec> {
+        let truck = match &self.truck {
+            Some(p) => TruckSpec::from_file(p)?,
+            None => TruckSpec::cat775(),
+        };
+        match &self.design {
+            Some(p) => Design::from_file(p)?.apply(&truck, &p.display().to_string()),
+            None => Ok(truck),
+        }
+    }
+
+    /// Name for reports: the file or "CAT 775 preset".
+    pub fn label(&self) -> String {
+        match &self.truck {
+            Some(p) => p.display().to_string(),
+            None => "built-in CAT 775 preset".into(),
+        }
+    }
+}
+
+/// Checks a positive finite command-line number.
+pub fn positive(key: &str, v: f64, max: f64, unit: &str) -> Result<f64> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        Ok(v)
+    } else {
+        Err(Error::invalid(
+            "command line",
+            key,
+            v,
+            format!("must be greater than 0 and at most {max} {unit}"),
+        ))
+    }
+}
+
+/// Prints pretty JSON on stdout.
+pub fn print_json<T: serde::Serialize>(v: &T) -> Result<()> {
+    let s = serde_json::to_string_pretty(v).map_err(|e| Error::Scenario(e.to_string()))?;
+    println!("{s}");
+    Ok(())
+}
+
+/// Road options: `--road-class`, `--gd0`, `--road-file`, `--seed`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct RoadArgs {
+    /// ISO 8608 road class A-H (geometric-mean G_d(n0) of the class).
+    #[arg(long, value_name = "A-H", conflicts_with_all = ["gd0", "road_file"])]
+    pub road_class: Option<String>,
+    /// Road level G_d(n0) (m^3) at n0 = 0.1 cycles/m; default 2000e-6 (the paper's).
+    #[arg(long, value_name = "M3", conflicts_with = "road_file")]
+    pub gd0: Option<f64>,
+    /// Measured road profile, CSV with header distance_m,left_m,right_m.
+    #[arg(long, value_name = "CSV")]
+    pub road_file: Option<PathBuf>,
+    /// Seed of the road realisation.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+}
+
+impl RoadArgs {
+    /// The road source these options describe.
+    pub fn source(&self) -> Result<haulride::road::source::RoadSource> {
+        use haulride::road::source::RoadSource;
+        use haulride::road::Iso8608Class;
+        if let Some(p) = &self.road_file {
+            return Ok(RoadSource::File(p.clone()));
+        }
+        let gd0 = match (&self.road_class, self.gd0) {
+            (Some(c), _) => c
+                .parse::<Iso8608Class>()
+                .map_err(|e| Error::invalid("command line", "--road-class", c, e.to_string()))?
+                .gd0_m3(),
+            (None, Some(g)) => positive("--gd0", g, 1.0, "m^3")?,
+            (None, None) => haulride::sim::scenario::PAPER_GD0,
+        };
+        Ok(RoadSource::Generated {
+            gd0_m3: gd0,
+            seed: self.seed,
+        })
+    }
+}
+
+/// Whole-body vibration options: `--weighting`, `--exposure-h`.
+#[derive(clap::Args, Clone, Debug)]
+pub struct WbvArgs {
+    /// ISO 2631-1 frequency weighting: wk (vertical), wd (horizontal), we
+    /// (rotational), wf (motion sickness) or none (unweighted).
+    #[arg(long, value_name = "wk|wd|we|wf|none", default_value = "wk")]
+    pub weighting: Weighting,
+    /// Daily exposure (h) for the health guidance caution zone and A(8).
+    #[arg(long, value_name = "H", default_value_t = 8.0)]
+    pub exposure_h: f64,
+}
+
+impl WbvArgs {
+    /// The weighting and the exposure settings, with the axis factor `k`
+    /// (ISO 2631-1, 7.2.3); the exposure is checked to lie in (0, 24] h.
+    pub fn settings(&self, k_factor: f64) -> Result<(Weighting, ExposureSettings)> {
+        let hours = positive("--exposure-h", self.exposure_h, 24.0, "h (one day)")?;
+        Ok((
+            self.weighting,
+            ExposureSettings {
+                daily_exposure_h: hours,
+                k_factor,
+                ..ExposureSettings::default()
+            },
+        ))
+    }
+}
+
+/// Applies `--threads N` to the global rayon pool (default: all cores).
+pub fn set_threads(threads: Option<usize>) -> Result<()> {
+    if let Some(n) = threads {
+        if n == 0 || n > 1024 {
+            return Err(Error::invalid(
+                "command line",
+                "--threads",
+                n,
+                "must be from 1 to 1024",
+            ));
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .map_err(|e| Error::Scenario(e.to_string()))?;
+    }
+    Ok(())
+}

@@ -1,0 +1,100 @@
+//! The `haulride` command line: a thin layer over the library. Each
+//! subcommand lives in its own file and only translates options into
+//! library calls and results into text; parsing (clap), progress bars
+//! (indicatif), signal handling (ctrlc, libc) and exit codes live here and
+//! nowhere in the library.
+
+mod bench;
+mod common;
+mod evaluate;
+mod modes;
+mod optimize;
+mod params;
+mod progress;
+mod report;
+mod road;
+mod simulate;
+mod study;
+mod validate;
+mod wbv;
+
+use clap::{Parser, Subcommand};
+
+/// Ride and suspension studies for haul trucks with hydropneumatic struts.
+#[derive(Parser)]
+#[command(name = "haulride", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Simulate one run of a truck over a random or measured road.
+    Simulate(simulate::Args),
+    /// Reproduce the paper's validation (Table 3): RMS strut gas pressures.
+    Validate(validate::Args),
+    /// Print the resolved parameters and static equilibrium of a load case.
+    Params(params::Args),
+    /// Linearised natural frequencies about the static equilibrium.
+    Modes(modes::Args),
+    /// Generate an ISO 8608 road profile (CSV) or analyse one.
+    Road(road::Args),
+    /// Multi-objective optimisation of the eight strut parameters (NSGA-II),
+    /// or of a standard test problem.
+    Optimize(optimize::Args),
+    /// Run one design (--design FILE.json) through the optimisation scenario.
+    Evaluate(evaluate::Args),
+    /// The paper's whole study: validation, optimisation, R against O, and an
+    /// HTML report with every figure (--quick for a first look in seconds).
+    Study(study::Args),
+    /// Rebuild a study's figures and report.html from its saved results.
+    Report(report::Args),
+    /// Evaluate a measured acceleration log after ISO 2631-1 (whole-body vibration).
+    ///
+    /// Reads one acceleration column of a CSV log, weights it (Annex A) and
+    /// reports a_w, MTVV, VDV, the crest factor, the health guidance caution
+    /// zone (Annex B) and A(8). With --weighting wd the health values use the
+    /// axis factor k = 1.4 of a horizontal seat axis (ISO 2631-1, 7.2.3);
+    /// otherwise k = 1.
+    Wbv(wbv::Args),
+    /// Measure the optimisation's speed on this machine (a few seconds).
+    Bench(bench::Args),
+}
+
+/// Runs the command line; returns the process exit code.
+fn run() -> i32 {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Validate(a) => validate::run(a),
+        Command::Params(a) => params::run(a),
+        Command::Modes(a) => modes::run(a),
+        Command::Road(a) => road::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
+        Command::Study(a) => study::run(a),
+        Command::Report(a) => report::run(a),
+        Command::Wbv(a) => wbv::run(a),
+        Command::Bench(a) => bench::run(a),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}
+
+fn main() {
+    // Die quietly on a closed pipe (`haulride ... | head`) like other Unix
+    // tools, instead of panicking inside println!.
+    #[cfg(unix)]
+    // SAFETY: restoring the default disposition of SIGPIPE before any thread
+    // starts has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+    std::process::exit(run());
+}

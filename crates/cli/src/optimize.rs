@@ -1,0 +1,326 @@
+//! `haulride optimize`: NSGA-II over the eight strut parameters (the paper's
+//! study) or over a standard test problem, with progress, per-generation
+//! checkpoints, Ctrl-C handling and `--resume`.
+
+use crate::common::{print_json, TruckArgs};
+use haulride::error::{Error, Result};
+use haulride::suspension::{
+    suspension_columns, CabinObjective, SuspensionStudy, TuningScenario, FAILED_OBJECTIVE,
+    SUSPENSION_PROBLEM,
+};
+use haulride_optim::runner::{
+    drive, Campaign, CampaignFiles, CampaignSettings, Checkpoint, Columns, Ending, Flow,
+    HypervolumeFn, RunSummary,
+};
+use haulride_optim::{by_name, hypervolume, igd, Problem, TestProblem, TEST_PROBLEM_NAMES};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Default population of the suspension problem (the paper's).
+pub(super) const SUSPENSION_POPULATION: usize = 400;
+/// Default generations of the suspension problem, the initial population
+/// counted (the paper's).
+pub(super) const SUSPENSION_GENERATIONS: usize = 30;
+
+/// Options of `optimize`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// What to optimise: `suspension` (the paper's study) or a test problem
+    /// (zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1, dtlz2, bnh, tnk, osy).
+    #[arg(long, default_value = SUSPENSION_PROBLEM)]
+    problem: String,
+    #[command(flatten)]
+    truck: TruckArgs,
+    /// Population size (default 400 for the suspension, 100 for test problems).
+    #[arg(long)]
+    pop: Option<usize>,
+    /// Generations, the initial population counted as the first (default 30
+    /// for the suspension, 250 for test problems).
+    #[arg(long)]
+    gens: Option<usize>,
+    /// Seed of the optimiser.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Seed of the road realisation shared by every design.
+    #[arg(long, default_value_t = 1)]
+    road_seed: u64,
+    /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
+    /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
+    #[arg(long, default_value = "unweighted")]
+    cabin_objective: String,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "out/optimize")]
+    out: PathBuf,
+    /// Continue an interrupted run from DIR/checkpoint.json (writes to DIR).
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+    /// No progress bar and no summary table.
+    #[arg(long)]
+    quiet: bool,
+    /// Print the final summary as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Stop as if interrupted after this generation (for testing resume).
+    #[arg(long, hide = true)]
+    stop_after_gen: Option<usize>,
+}
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            // Second Ctrl-C: the last checkpoint is on disk already.
+            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)");
+    });
+}
+
+/// The problem being optimised.
+enum Target {
+    Suspension(Box<SuspensionStudy>),
+    Test(Box<dyn TestProblem>),
+}
+
+impl Target {
+    fn build(
+        name: &str,
+        truck: &TruckArgs,
+        road_seed: u64,
+        cabin: CabinObjective,
+    ) -> Result<Target> {
+        if name == SUSPENSION_PROBLEM {
+            let t = truck.load()?;
+            let scenario = TuningScenario {
+                road_seed,
+                cabin_objective: cabin,
+                ..TuningScenario::default()
+            };
+            return Ok(Target::Suspension(Box::new(SuspensionStudy::new(
+                &t, &scenario,
+            )?)));
+        }
+        by_name(name).map(Target::Test).ok_or_else(|| {
+            Error::invalid(
+                "command line",
+                "--problem",
+                name,
+                format!(
+                    "must be {SUSPENSION_PROBLEM} or one of {}",
+                    TEST_PROBLEM_NAMES.join(", ")
+                ),
+            )
+        })
+    }
+
+    fn from_checkpoint(cp: &Checkpoint) -> Result<Target> {
+        if cp.problem == SUSPENSION_PROBLEM {
+            Ok(Target::Suspension(Box::new(SuspensionStudy::from_context(
+                &cp.context,
+            )?)))
+        } else {
+            by_name(&cp.problem).map(Target::Test).ok_or_else(|| {
+                Error::Scenario(format!(
+                    "unknown problem `{}` in the checkpoint",
+                    cp.problem
+                ))
+            })
+        }
+    }
+
+    fn name(&self) -> String {
+        match self {
+            Target::Suspension(_) => SUSPENSION_PROBLEM.into(),
+            Target::Test(p) => p.name().into(),
+        }
+    }
+
+    fn problem(&self) -> &dyn Problem {
+        match self {
+            Target::Suspension(s) => &s.problem,
+            Target::Test(p) => &**p,
+        }
+    }
+
+    fn columns(&self) -> Columns {
+        match self {
+            Target::Suspension(_) => suspension_columns(),
+            Target::Test(p) => Columns::generic(p.n_var(), p.n_obj()),
+        }
+    }
+
+    fn hypervolume_fn(&self) -> HypervolumeFn {
+        match self {
+            Target::Suspension(s) => s.hypervolume_fn(),
+            Target::Test(p) => {
+                let r = p.hv_reference();
+                Box::new(move |pts: &[Vec<f64>]| hypervolume(pts, &r).unwrap_or(0.0))
+            }
+        }
+    }
+
+    fn context(&self) -> serde_json::Value {
+        match self {
+            Target::Suspension(s) => s.context(),
+            Target::Test(_) => serde_json::Value::Null,
+        }
+    }
+
+    fn defaults(&self) -> (usize, usize) {
+        match self {
+            Target::Suspension(_) => (SUSPENSION_POPULATION, SUSPENSION_GENERATIONS),
+            Target::Test(_) => (100, 250),
+        }
+    }
+
+    fn files(&self, dir: &Path) -> CampaignFiles {
+        match self {
+            Target::Suspension(s) => s.campaign_files(dir),
+            Target::Test(_) => CampaignFiles {
+                dir: dir.to_path_buf(),
+                problem: self.name(),
+                context: self.context(),
+                columns: self.columns(),
+                failed_objective: FAILED_OBJECTIVE,
+            },
+        }
+    }
+}
+
+pub fn run(a: Args) -> Result<()> {
+    crate::common::set_threads(a.threads)?;
+    let threads = rayon::current_num_threads();
+    let (target, dir, checkpoint) = match &a.resume {
+        Some(dir) => {
+            let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
+            (Target::from_checkpoint(&cp)?, dir.clone(), Some(cp))
+        }
+        None => {
+            let cabin = CabinObjective::parse(&a.cabin_objective)?;
+            (
+                Target::build(&a.problem, &a.truck, a.road_seed, cabin)?,
+                a.out.clone(),
+                None,
+            )
+        }
+    };
+    let problem = target.problem();
+    let mut campaign = match checkpoint {
+        Some(cp) => {
+            if !a.quiet {
+                eprintln!(
+                    "resuming {} in {} at generation {} of {} (seed {})",
+                    cp.problem,
+                    dir.display(),
+                    cp.history.len(),
+                    cp.settings.gens,
+                    cp.settings.seed
+                );
+            }
+            Campaign::resume(problem, cp, target.hypervolume_fn())?
+        }
+        None => {
+            let (dp, dg) = target.defaults();
+            let settings =
+                CampaignSettings::new(a.pop.unwrap_or(dp), a.gens.unwrap_or(dg), a.seed)?;
+            if !a.quiet {
+                eprintln!(
+                    "optimising {} with NSGA-II: population {}, {} generations, seed {}, {} threads -> {}",
+                    target.name(),
+                    settings.pop,
+                    settings.gens,
+                    settings.seed,
+                    threads,
+                    dir.display()
+                );
+            }
+            Campaign::start(problem, settings, target.hypervolume_fn())?
+        }
+    };
+    install_interrupt_handler();
+    let gens = campaign.settings.gens;
+    let files = target.files(&dir);
+    let bar = crate::progress::bar(gens as u64, a.quiet);
+    let stop_after = a.stop_after_gen;
+    let mut observer = |h: &haulride_optim::runner::HistoryRow, _gens: usize| {
+        bar.set_position(h.generation as u64);
+        bar.set_message(format!(
+            "{} evals, {:.0} % feasible, front {}",
+            h.evaluations,
+            h.feasible_fraction * 100.0,
+            h.front_size
+        ));
+        let stop_here = stop_after.is_some_and(|g| h.generation >= g);
+        if INTERRUPTED.load(Ordering::SeqCst) || stop_here {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
+    };
+    if drive(&mut campaign, &files, &mut observer)? == Ending::Stopped {
+        bar.abandon();
+        eprintln!(
+            "stopped after generation {} of {}; the results so far are in {}; continue with\n  haulride optimize --resume {}",
+            campaign.generation(),
+            gens,
+            dir.display(),
+            dir.display()
+        );
+        std::process::exit(130);
+    }
+    bar.finish_and_clear();
+    let front = campaign.front();
+    let mut finish = RunSummary::of(&campaign, &files, threads);
+    let mut table = String::new();
+    match &target {
+        Target::Suspension(study) => {
+            if let Some(k) = study.write_key_points(&dir, &front)? {
+                table = k.markdown;
+                finish.keypoints = Some(k.json);
+            } else {
+                table =
+                    "no feasible design was found; see evaluations.csv for the violations\n".into();
+            }
+        }
+        Target::Test(p) => {
+            let reference = p.true_front(1000);
+            finish.igd = igd(&front.objectives(), &reference).ok();
+        }
+    }
+    haulride_io::write_json(dir.join("run.json"), &finish)?;
+    if a.json {
+        return print_json(&finish);
+    }
+    if !a.quiet {
+        println!(
+            "{}: {} evaluations in {:.1} s on {} threads (seed {}); front of {} designs, normalised hypervolume {:.4}{}",
+            finish.problem,
+            finish.evaluations,
+            finish.wall_s,
+            threads,
+            finish.seed,
+            finish.front_size,
+            finish.hypervolume_normalised,
+            finish.igd.map(|v| format!(", IGD {v:.5}")).unwrap_or_default()
+        );
+        if !table.is_empty() {
+            println!();
+            print!("{table}");
+        }
+        println!(
+            "\nwrote {}/pareto.csv, evaluations.csv, history.csv, run.json{}",
+            dir.display(),
+            if matches!(target, Target::Suspension(_)) {
+                ", keypoints.json, keypoints.md"
+            } else {
+                ""
+            }
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,101 @@
+//! `haulride road`: generate an ISO 8608 profile or analyse one.
+
+use crate::common::{positive, print_json, RoadArgs};
+use haulride::error::{Error, Result};
+use haulride::input::truck::TruckSpec;
+use haulride::road::source::{analyse, RoadSource};
+use haulride::road::write_csv;
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Options of `road`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    road: RoadArgs,
+    /// Length of a generated profile (m).
+    #[arg(long, default_value_t = 1000.0)]
+    length_m: f64,
+    /// Where to write the generated profile (CSV distance_m,left_m,right_m).
+    #[arg(long, value_name = "CSV", default_value = "road.csv")]
+    out: PathBuf,
+    /// Truck file whose front track width sets the left/right coherence.
+    #[arg(long, value_name = "FILE")]
+    truck: Option<PathBuf>,
+    /// Print JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct Report {
+    source: String,
+    file: String,
+    length_m: f64,
+    dx_m: f64,
+    requested_gd0_m3: Option<f64>,
+    fitted: haulride::road::source::Roughness,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let truck = match &a.truck {
+        Some(p) => TruckSpec::from_file(p)?,
+        None => TruckSpec::cat775(),
+    };
+    let source = a.road.source()?;
+    let length = positive("--length-m", a.length_m, 400_000.0, "m")?;
+    let profile = source.profile(&truck, length)?;
+    let (file, requested) = match &source {
+        RoadSource::File(p) => (p.display().to_string(), None),
+        RoadSource::Generated { gd0_m3, .. } => {
+            if a.out.as_os_str().is_empty() {
+                return Err(Error::invalid(
+                    "command line",
+                    "--out",
+                    "",
+                    "must name a file",
+                ));
+            }
+            let tmp = a.out.with_extension("csv.tmp");
+            write_csv(&profile, &tmp)?;
+            std::fs::rename(&tmp, &a.out).map_err(|e| Error::io(&a.out, e))?;
+            (a.out.display().to_string(), Some(*gd0_m3))
+        }
+    };
+    let fitted = analyse(&profile)?;
+    let report = Report {
+        source: source.describe(),
+        file,
+        length_m: profile.length(),
+        dx_m: profile.dx(),
+        requested_gd0_m3: requested,
+        fitted,
+    };
+    if a.json {
+        return print_json(&report);
+    }
+    println!("haulride road: {}", report.source);
+    match requested {
+        Some(_) => println!(
+            "  wrote {} ({:.1} m, dx = {} m)",
+            report.file, report.length_m, report.dx_m
+        ),
+        None => println!(
+            "  read {} ({:.1} m, resampled to dx = {} m)",
+            report.file, report.length_m, report.dx_m
+        ),
+    }
+    let f = &report.fitted;
+    println!(
+        "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), ISO 8608 class {}",
+        f.gd0_m3 * 1e6,
+        f.left_gd0_m3 * 1e6,
+        f.right_gd0_m3 * 1e6,
+        f.class
+    );
+    println!(
+        "  free-fit waviness w = {:.2} (left), {:.2} (right); ISO 8608 uses w = 2",
+        f.waviness[0], f.waviness[1]
+    );
+    Ok(())
+}

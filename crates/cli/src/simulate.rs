@@ -1,0 +1,165 @@
+//! `haulride simulate`: one run, summary table or JSON, optional CSV/JSON files.
+
+use crate::common::{positive, print_json, RoadArgs, TruckArgs, WbvArgs};
+use haulride::comfort::ComfortError;
+use haulride::error::{Error, Result};
+use haulride::input::load::LoadCase;
+use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
+use haulride::sim::scenario::{road_length_for, Prepared};
+use haulride::sim::{CabinWbv, MeasurementPoint, Summary};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Options of `simulate`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    truck: TruckArgs,
+    /// Load case: empty, loaded (rated payload) or a payload in tonnes.
+    #[arg(long, default_value = "empty")]
+    load: String,
+    /// Cruise speed (km/h).
+    #[arg(long, default_value_t = 30.0)]
+    speed_kmh: f64,
+    /// Simulated time (s).
+    #[arg(long, default_value_t = 100.0)]
+    duration_s: f64,
+    #[command(flatten)]
+    road: RoadArgs,
+    /// none, standard (start, lane change, brake) or a list: start,brake,lane-change.
+    #[arg(long, default_value = "none")]
+    manoeuvres: String,
+    /// Integration step (s).
+    #[arg(long, default_value_t = 1e-3)]
+    dt: f64,
+    /// Directory for timeseries.csv and summary.json.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Sample rate of timeseries.csv (Hz); the integration step is unchanged.
+    #[arg(long, default_value_t = 200.0)]
+    output_hz: f64,
+    #[command(flatten)]
+    wbv: WbvArgs,
+    /// Cabin point of the whole-body vibration evaluation.
+    #[arg(long, value_enum, default_value_t = Point::Seat)]
+    point: Point,
+    /// Print the summary as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `--point`: where in the cabin the vibration is evaluated.
+#[derive(clap::ValueEnum, Clone, Copy, Debug)]
+enum Point {
+    /// The truck file's driver seat point.
+    Seat,
+    /// The cabin CG.
+    Cg,
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    haulride_version: &'static str,
+    truck: String,
+    load: String,
+    speed_kmh: f64,
+    manoeuvres: String,
+    road: String,
+    seed: u64,
+    dt_s: f64,
+    #[serde(flatten)]
+    summary: &'a Summary,
+    /// ISO 2631-1 evaluation; null when the run is too short for it.
+    wbv: Option<&'a CabinWbv>,
+    /// Why `wbv` is null.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    wbv_not_evaluated: Option<String>,
+}
+
+pub fn run(a: Args) -> Result<()> {
+    let truck = a.truck.load()?;
+    let load = LoadCase::parse(&a.load)?;
+    let speed = positive("--speed-kmh", a.speed_kmh, 144.0, "km/h")? / 3.6;
+    let duration = positive("--duration-s", a.duration_s, 1e5, "s")?;
+    let dt = positive("--dt", a.dt, 0.01, "s")?;
+    let output_hz = positive(
+        "--output-hz",
+        a.output_hz,
+        1.0 / dt,
+        "Hz (the integration rate)",
+    )?;
+    // The simulated signal is vertical: axis factor k = 1 (ISO 2631-1, 7.2.3).
+    let (weighting, exposure) = a.wbv.settings(1.0)?;
+    let point = match a.point {
+        Point::Seat => MeasurementPoint::Seat,
+        Point::Cg => MeasurementPoint::Cg,
+    };
+    let manoeuvres = Manoeuvres::parse(&a.manoeuvres)?;
+    let profile = DrivingProfile::new(speed, duration, manoeuvres)?;
+    let source = a.road.source()?;
+    let road = source.profile(&truck, road_length_for(profile.total_distance()))?;
+    let prepared = Prepared::new(&truck, load)?;
+    let started = std::time::Instant::now();
+    let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
+    let wall = started.elapsed().as_secs_f64();
+    let summary = Summary::new(&stats, &prepared.equilibrium);
+    // A run too short for ISO 2631-1 (under 2 s) is still a valid run: its
+    // report says why there is no evaluation instead of failing.
+    let (wbv, wbv_not_evaluated) =
+        match CabinWbv::evaluate(&series, &stats, point, weighting, &exposure) {
+            Ok(w) => (Some(w), None),
+            Err(Error::Comfort(e @ ComfortError::SignalTooShort { .. })) => {
+                (None, Some(e.to_string()))
+            }
+            Err(e) => return Err(e),
+        };
+    let report = Report {
+        haulride_version: env!("CARGO_PKG_VERSION"),
+        truck: truck.name.clone(),
+        load: load.to_string(),
+        speed_kmh: speed * 3.6,
+        manoeuvres: manoeuvres.label(),
+        road: source.describe(),
+        seed: a.road.seed,
+        dt_s: dt,
+        summary: &summary,
+        wbv: wbv.as_ref(),
+        wbv_not_evaluated,
+    };
+    if let Some(dir) = &a.out {
+        haulride_io::write_atomic(dir.join("timeseries.csv"), series.to_csv().as_bytes())?;
+        haulride_io::write_json(dir.join("summary.json"), &report)?;
+    }
+    if a.json {
+        print_json(&report)?;
+    } else {
+        println!(
+            "haulride simulate: {} ({}), {}, {:.1} km/h, {} s, manoeuvres {}",
+            truck.name,
+            a.truck.label(),
+            load,
+            speed * 3.6,
+            duration,
+            manoeuvres.label()
+        );
+        println!(
+            "road: {}; dt = {} s ({:.2} s wall)",
+            source.describe(),
+            dt,
+            wall
+        );
+        println!();
+        print!("{}", summary.to_table());
+        println!();
+        match (&wbv, &report.wbv_not_evaluated) {
+            (Some(w), _) => print!("{}", w.to_table()),
+            (None, Some(why)) => println!("whole-body vibration not evaluated: {why}"),
+            (None, None) => {}
+        }
+        if let Some(dir) = &a.out {
+            println!();
+            println!("wrote {}/timeseries.csv and summary.json", dir.display());
+        }
+    }
+    Ok(())
+}

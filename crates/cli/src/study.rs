@@ -1,0 +1,170 @@
+//! `haulride study`: the paper's whole study in one command (validation,
+//! optimisation, R against O, figures, report.html).
+
+use crate::common::TruckArgs;
+use haulride::error::Result;
+use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
+use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Options of `study`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "out/study")]
+    out: PathBuf,
+    /// A first look in seconds: population 24, 4 generations (the runs stay
+    /// the paper's 50 s).
+    #[arg(long)]
+    quick: bool,
+    /// Truck description (TOML); default: the built-in CAT 775 preset.
+    #[arg(long, value_name = "FILE")]
+    truck: Option<PathBuf>,
+    /// Population size (default 400, or 24 with --quick).
+    #[arg(long)]
+    pop: Option<usize>,
+    /// Generations, the initial population counted (default 30, or 4 with --quick).
+    #[arg(long)]
+    gens: Option<usize>,
+    /// Seed of the optimiser.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Seed of the road shared by the validation and every design.
+    #[arg(long, default_value_t = 1)]
+    road_seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Also write PNG copies of the figures.
+    #[arg(long)]
+    png: bool,
+    /// Continue an interrupted study in --out DIR from its optimiser
+    /// checkpoint (truck, scenario, budget and seeds come from it).
+    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed"])]
+    resume: bool,
+    /// No progress bar and no closing message.
+    #[arg(long)]
+    quiet: bool,
+}
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            std::process::exit(130);
+        }
+        eprintln!(
+            "\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)"
+        );
+    });
+}
+
+/// A bar over the stages: validation, each generation, R and O, report.
+struct Bar(ProgressBar);
+
+impl StudyObserver for Bar {
+    fn stage(&mut self, stage: Stage) {
+        // The stage before is done (the generations count themselves).
+        if matches!(stage, Stage::Optimisation | Stage::Report) {
+            self.0.inc(1);
+        }
+        self.0.set_message(stage.label());
+    }
+
+    fn generation(&mut self, row: &HistoryRow, gens: usize) -> Flow {
+        self.0.inc(1);
+        self.0.set_message(format!(
+            "optimisation: generation {}/{gens}, {} designs, {:.0} % feasible, front {}",
+            row.generation,
+            row.evaluations,
+            row.feasible_fraction * 100.0,
+            row.front_size
+        ));
+        if INTERRUPTED.load(Ordering::SeqCst) {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
+    }
+}
+
+pub fn run(a: Args) -> Result<()> {
+    crate::common::set_threads(a.threads)?;
+    let truck_args = TruckArgs {
+        truck: a.truck.clone(),
+        design: None,
+    };
+    let truck = truck_args.load()?;
+    let mut settings = StudySettings::new(truck, &truck_args.label(), &a.out, a.quick);
+    settings.pop = a.pop.unwrap_or(settings.pop);
+    settings.gens = a.gens.unwrap_or(settings.gens);
+    settings.seed = a.seed;
+    settings.road_seed = a.road_seed;
+    settings.png = a.png;
+    settings.resume = a.resume;
+    let mut done_gens = 0;
+    if a.resume {
+        // Size the progress bar by the checkpoint's budget.
+        let cp = Checkpoint::read(&a.out.join("optimize").join("checkpoint.json"))?;
+        settings.pop = cp.settings.pop;
+        settings.gens = cp.settings.gens;
+        done_gens = cp.history.len();
+        if !a.quiet {
+            eprintln!(
+                "resuming the study in {} at generation {} of {}",
+                a.out.display(),
+                cp.history.len(),
+                cp.settings.gens
+            );
+        }
+    } else if !a.quiet {
+        eprintln!(
+            "haulride study: {}; {}; NSGA-II population {} x {} generations{} -> {}",
+            settings.truck.name,
+            settings.truck_source,
+            settings.pop,
+            settings.gens,
+            if a.quick { " (quick)" } else { "" },
+            a.out.display()
+        );
+    }
+    // Validation, the generations, R and O, the report.
+    let bar = ProgressBar::new(settings.gens as u64 + 3);
+    if a.quiet {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:30} {msg}  (ETA {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.enable_steady_tick(std::time::Duration::from_millis(250));
+    // The optimiser reports the checkpoint's last generation once more.
+    bar.set_position(done_gens.saturating_sub(1) as u64);
+    install_interrupt_handler();
+    let mut observer = Bar(bar);
+    let Some(outcome) = run_study(&settings, &mut observer)? else {
+        observer.0.abandon();
+        eprintln!(
+            "stopped during the optimisation; the checkpoint is in {}/optimize; continue with\n  haulride study --resume --out {}",
+            a.out.display(),
+            a.out.display()
+        );
+        std::process::exit(130);
+    };
+    observer.0.finish_and_clear();
+    if !a.quiet {
+        let m = &outcome.data.meta;
+        println!(
+            "study done in {:.1} s: {} designs evaluated, front of {}",
+            m.wall.total_s,
+            outcome.data.run.evaluations,
+            outcome.data.pareto.len()
+        );
+        println!("report: {}", outcome.files.report.display());
+    }
+    Ok(())
+}

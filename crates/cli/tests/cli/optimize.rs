@@ -1,0 +1,151 @@
+//! `haulride optimize` and `evaluate` end to end: output files and their
+//! columns, the key points, R equal to `evaluate`, resume after an
+//! interruption giving exactly the uninterrupted result, and infeasible
+//! designs handled without a crash.
+
+use crate::common::{haulride, read};
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    crate::common::fresh_dir(&format!("opt-{name}"))
+}
+
+#[test]
+fn suspension_run_writes_every_output_and_r_equals_evaluate() {
+    let dir = temp_dir("susp");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "optimize", "--pop", "8", "--gens", "2", "--out", d, "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let pareto = read(&dir.join("pareto.csv"));
+    assert_eq!(
+        pareto.lines().next().unwrap(),
+        "P_g0f_kpa,P_g0r_kpa,V_g0f_l,V_g0r_l,D_ballf_mm,D_ballr_mm,D_dvf_mm,D_dvr_mm,\
+         cabin_accel_rms_mps2,chassis_roll_rms_deg,chassis_pitch_rms_deg,stroke_max_front_mm,\
+         stroke_max_rear_mm,stroke_min_front_mm,stroke_min_rear_mm"
+    );
+    let evals = read(&dir.join("evaluations.csv"));
+    assert_eq!(
+        evals.lines().count(),
+        1 + 16,
+        "8 x 2 evaluations and a header"
+    );
+    assert!(evals
+        .lines()
+        .next()
+        .unwrap()
+        .starts_with("generation,P_g0f_kpa"));
+    let history = read(&dir.join("history.csv"));
+    assert_eq!(history.lines().count(), 3);
+    let k: serde_json::Value = serde_json::from_str(&read(&dir.join("keypoints.json"))).unwrap();
+    for p in ["R", "E", "O", "A", "B", "C"] {
+        assert!(k[p]["cabin_accel_rms_mps2"].is_number(), "{p}");
+    }
+    assert!(k["E"]["P_g0f_kpa"].is_null(), "E carries only objectives");
+    assert_eq!(k["R"]["P_g0f_kpa"].as_f64(), Some(2600.0));
+    let md = read(&dir.join("keypoints.md"));
+    assert!(md.contains("Point O") && md.contains("paper's Table 4"));
+    // R in keypoints.json is exactly what `evaluate` reports for R.
+    let (code, out, err) = haulride(&["evaluate", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let e: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "cabin_accel_rms_mps2",
+        "chassis_roll_rms_deg",
+        "chassis_pitch_rms_deg",
+        "stroke_max_front_mm",
+    ] {
+        assert_eq!(e[key], k["R"][key], "{key}");
+    }
+    // The key points are members of the front (E is their minimum).
+    let e_acc = k["E"]["cabin_accel_rms_mps2"].as_f64().unwrap();
+    assert_eq!(k["A"]["cabin_accel_rms_mps2"].as_f64().unwrap(), e_acc);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+fn interrupted_equals_uninterrupted(problem: &str, pop: &str, gens: &str, stop: &str) {
+    let full = temp_dir(&format!("{problem}-full"));
+    let part = temp_dir(&format!("{problem}-part"));
+    let base = [
+        "optimize",
+        "--problem",
+        problem,
+        "--pop",
+        pop,
+        "--gens",
+        gens,
+        "--seed",
+        "7",
+        "--quiet",
+    ];
+    let mut a: Vec<&str> = base.to_vec();
+    a.extend(["--out", full.to_str().unwrap()]);
+    let (code, _, err) = haulride(&a);
+    assert_eq!(code, 0, "{err}");
+    let mut b: Vec<&str> = base.to_vec();
+    b.extend(["--out", part.to_str().unwrap(), "--stop-after-gen", stop]);
+    let (code, _, err) = haulride(&b);
+    assert_eq!(code, 130, "an interrupted run exits with 130: {err}");
+    assert!(err.contains("--resume"), "{err}");
+    let hist = read(&part.join("history.csv"));
+    assert_eq!(hist.lines().count() - 1, stop.parse::<usize>().unwrap());
+    let (code, _, err) = haulride(&["optimize", "--resume", part.to_str().unwrap(), "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    for f in ["pareto.csv", "evaluations.csv"] {
+        assert_eq!(
+            read(&full.join(f)),
+            read(&part.join(f)),
+            "{problem}: {f} differs after resume"
+        );
+    }
+    let _ = std::fs::remove_dir_all(full);
+    let _ = std::fs::remove_dir_all(part);
+}
+
+#[test]
+fn resume_after_interruption_gives_the_uninterrupted_front() {
+    interrupted_equals_uninterrupted("zdt1", "20", "30", "12");
+    interrupted_equals_uninterrupted("tnk", "20", "10", "4");
+}
+
+#[test]
+fn suspension_resume_gives_the_uninterrupted_front() {
+    interrupted_equals_uninterrupted("suspension", "8", "3", "2");
+}
+
+#[test]
+fn test_problems_write_generic_columns_and_igd() {
+    let dir = temp_dir("zdt1");
+    let d = dir.to_str().unwrap();
+    let (code, out, err) = haulride(&[
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "40",
+        "--gens",
+        "250",
+        "--out",
+        d,
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["igd"].as_f64().unwrap() < 0.05, "{}", v["igd"]);
+    let header = read(&dir.join("pareto.csv"))
+        .lines()
+        .next()
+        .unwrap()
+        .to_string();
+    assert!(
+        header.starts_with("x1,x2,") && header.ends_with("x30,f1,f2"),
+        "{header}"
+    );
+    let (code, _, err) = haulride(&["optimize", "--problem", "zdt9"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("zdt9") && err.contains("dtlz2"), "{err}");
+    let (code, _, err) = haulride(&["optimize", "--resume", "/no/such/dir"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("/no/such/dir/checkpoint.json"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}

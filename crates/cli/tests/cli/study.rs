@@ -1,0 +1,348 @@
+//! `haulride study --quick` end to end: every output file, every figure
+//! with its axis labels, the report's tables against keypoints.json and
+//! validation.json, and `haulride report --from DIR` rebuilding the same
+//! report byte for byte.
+
+use std::path::Path;
+
+use crate::common::{haulride, read};
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    crate::common::fresh_dir(&format!("study-{name}"))
+}
+
+fn json(p: &Path) -> serde_json::Value {
+    serde_json::from_str(&read(p)).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
+}
+
+/// The text content of every `<text>` element of an SVG, unescaped and
+/// trimmed.
+fn texts(svg: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest = svg;
+    while let Some(i) = rest.find("<text") {
+        rest = &rest[i..];
+        let open_end = rest.find('>').expect("unterminated <text> tag");
+        let close = rest.find("</text>").expect("<text> without </text>");
+        out.push(
+            rest[open_end + 1..close]
+                .trim()
+                .replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&quot;", "\"")
+                .replace("&#39;", "'")
+                .replace("&amp;", "&"),
+        );
+        rest = &rest[close + 7..];
+    }
+    out
+}
+
+/// The body rows of the report table whose caption contains `caption`,
+/// cell texts only.
+fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
+    let tables: Vec<&str> = html.split("<table id=").skip(1).collect();
+    let table = tables
+        .iter()
+        .find(|t| {
+            t.split("</caption>")
+                .next()
+                .is_some_and(|c| c.contains(caption))
+        })
+        .unwrap_or_else(|| panic!("no table with caption {caption:?}"));
+    let body = table
+        .split("<tbody>")
+        .nth(1)
+        .and_then(|b| b.split("</tbody>").next())
+        .expect("table body");
+    body.split("<tr>")
+        .skip(1)
+        .map(|row| {
+            row.split("<td")
+                .skip(1)
+                .map(|cell| {
+                    let start = cell.find('>').expect("cell start") + 1;
+                    let end = cell.find("</td>").expect("cell end");
+                    cell[start..end].to_string()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Each figure and the texts its axes must carry.
+const FIGURES: [(&str, &[&str]); 8] = [
+    (
+        "road_profiles",
+        &["Time [s]", "Road height [mm]", "left track"],
+    ),
+    (
+        "road_psd",
+        &[
+            "Spatial frequency n [cycles/m]",
+            "Displacement PSD G_d(n) [m³]",
+            "A",
+            "H",
+        ],
+    ),
+    (
+        "gas_pressure",
+        &["Time [s]", "Gas pressure [kPa]", "measured RMS (paper)"],
+    ),
+    (
+        "pareto_front",
+        &[
+            "RMS cabin vertical acceleration [m/s²]",
+            "RMS chassis roll [deg]",
+            "RMS chassis pitch [deg]",
+            "R",
+            "E",
+            "O",
+            "A",
+            "B",
+            "C",
+        ],
+    ),
+    (
+        "pareto_parameters",
+        &[
+            "P_g0 front",
+            "[kPa]",
+            "V_g0 rear",
+            "[L]",
+            "D_dv rear",
+            "[mm]",
+        ],
+    ),
+    (
+        "hypervolume",
+        &["Generation [-]", "Hypervolume [-]", "Feasible [%]"],
+    ),
+    (
+        "r_vs_o",
+        &[
+            "Time [s]",
+            "Cabin acceleration [m/s²]",
+            "Chassis roll [deg]",
+            "Chassis pitch [deg]",
+        ],
+    ),
+    (
+        "strut_characteristics",
+        &[
+            "Stroke (0 = fully extended) [mm]",
+            "Gas force [kN]",
+            "Stroke velocity (compression > 0) [m/s]",
+            "Oil force [kN]",
+        ],
+    ),
+];
+
+/// Decimals of Table 4's rows (as keypoints.md writes them).
+const TABLE4_DECIMALS: [usize; 13] = [0, 0, 2, 2, 2, 2, 2, 2, 3, 3, 3, 0, 0];
+const TABLE4_KEYS: [&str; 13] = [
+    "P_g0f_kpa",
+    "P_g0r_kpa",
+    "V_g0f_l",
+    "V_g0r_l",
+    "D_ballf_mm",
+    "D_ballr_mm",
+    "D_dvf_mm",
+    "D_dvr_mm",
+    "cabin_accel_rms_mps2",
+    "chassis_roll_rms_deg",
+    "chassis_pitch_rms_deg",
+    "stroke_max_front_mm",
+    "stroke_max_rear_mm",
+];
+
+#[test]
+fn quick_study_end_to_end_and_report_rebuild() {
+    let dir = temp_dir("quick");
+    let d = dir.to_str().unwrap();
+    let (code, out, err) = haulride(&["study", "--quick", "--out", d, "--png"]);
+    assert_eq!(code, 0, "{err}");
+    let report_path = dir.join("report.html");
+    assert!(
+        out.contains(&report_path.display().to_string()),
+        "the command ends by saying where the report is: {out}"
+    );
+
+    // Data files.
+    for f in [
+        "study.json",
+        "validation.json",
+        "validation_series.json",
+        "road_psd.json",
+        "design_series.json",
+        "struts.json",
+        "wbv.json",
+        "optimize/pareto.csv",
+        "optimize/evaluations.csv",
+        "optimize/history.csv",
+        "optimize/keypoints.json",
+        "optimize/keypoints.md",
+        "optimize/run.json",
+        "optimize/checkpoint.json",
+    ] {
+        let p = dir.join(f);
+        assert!(
+            p.metadata().map(|m| m.len() > 0).unwrap_or(false),
+            "{f} exists"
+        );
+    }
+    let meta = json(&dir.join("study.json"));
+    assert_eq!(meta["budget"], "quick");
+    assert_eq!(meta["pop"], 24);
+    assert_eq!(meta["gens"], 4);
+    // Quick means a small optimiser budget, not shorter runs.
+    for case in meta["scenario"]["cases"].as_array().unwrap() {
+        assert_eq!(case["duration_s"], 50.0);
+    }
+    let run = json(&dir.join("optimize/run.json"));
+    assert_eq!(run["evaluations"], 96);
+
+    // Figures: present, non-empty, with their labels; PNGs too.
+    let html = read(&report_path);
+    for (stem, labels) in FIGURES {
+        let svg = read(&dir.join(format!("figures/{stem}.svg")));
+        assert!(svg.starts_with("<svg") && svg.len() > 1000, "{stem}.svg");
+        let t = texts(&svg);
+        for l in labels {
+            assert!(t.iter().any(|x| x == l), "{stem}.svg lacks {l:?}: {t:?}");
+        }
+        let png = std::fs::read(dir.join(format!("figures/{stem}.png"))).unwrap();
+        assert!(
+            png.starts_with(b"\x89PNG") && png.len() > 1000,
+            "{stem}.png"
+        );
+        // Inline in the report, unchanged.
+        let body = svg.trim_start();
+        assert!(html.contains(body), "{stem} is inline in report.html");
+    }
+    assert_eq!(html.matches("<figure").count(), FIGURES.len());
+    assert_eq!(html.matches("<figcaption>").count(), FIGURES.len());
+    // Self-contained: no scripts, no external resources.
+    for bad in ["<script", "src=\"http", "href=\"http", "<link", "<img"] {
+        assert!(!html.contains(bad), "report.html contains {bad}");
+    }
+    assert!(html.contains("haulride version") && html.contains("Wall time"));
+
+    // Table 4: every cell of ours equals keypoints.json as formatted.
+    let k = json(&dir.join("optimize/keypoints.json"));
+    let rows = table_rows(&html, "paper Table 4");
+    assert_eq!(rows.len(), 13);
+    for (i, row) in rows.iter().enumerate() {
+        for (c, p) in ["R", "O", "A", "B", "C", "E"].iter().enumerate() {
+            let cell = &row[2 + c];
+            match k[p][TABLE4_KEYS[i]].as_f64() {
+                Some(v) => assert_eq!(
+                    cell,
+                    &format!("{v:.*}", TABLE4_DECIMALS[i]),
+                    "row {i} point {p}"
+                ),
+                None => assert!(cell.is_empty(), "row {i} point {p}: {cell}"),
+            }
+        }
+    }
+
+    // Table 3: equals validation.json.
+    let v = json(&dir.join("validation.json"));
+    let rows = table_rows(&html, "paper Table 3");
+    assert_eq!(rows.len(), 4);
+    let cases = v["cases"].as_array().unwrap();
+    let (empty, loaded) = (&cases[0], &cases[1]);
+    assert_eq!(empty["load"], "empty");
+    assert_eq!(loaded["load"], "loaded");
+    let f0 = |x: &serde_json::Value| format!("{:.0}", x.as_f64().unwrap());
+    for (j, row) in rows.iter().enumerate() {
+        let (e, l) = (&empty["struts"][j], &loaded["struts"][j]);
+        assert_eq!(row[1], f0(&e["paper_measured_kpa"]));
+        assert_eq!(row[2], f0(&e["paper_model_kpa"]));
+        assert_eq!(row[3], f0(&e["gas_pressure_rms_kpa"]));
+        assert_eq!(row[5], f0(&l["paper_measured_kpa"]));
+        assert_eq!(row[6], f0(&l["paper_model_kpa"]));
+        assert_eq!(row[7], f0(&l["gas_pressure_rms_kpa"]));
+    }
+    // ... and validation.json is what `haulride validate` computes.
+    let (code, out, err) = haulride(&["validate", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let direct: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(direct["cases"], v["cases"]);
+
+    // Whole-body vibration: R and O, empty and loaded.
+    let wbv = table_rows(&html, "Whole-body vibration");
+    assert_eq!(wbv.len(), 4);
+    assert!(wbv
+        .iter()
+        .all(|r| r[7].contains("caution zone") && r[8].contains("caution zone")));
+
+    // `report --from` rebuilds the same report and figures.
+    let svg_before = read(&dir.join("figures/pareto_front.svg"));
+    std::fs::remove_file(&report_path).unwrap();
+    std::fs::remove_dir_all(dir.join("figures")).unwrap();
+    let (code, out, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("report.html"), "{out}");
+    assert_eq!(read(&report_path), html, "identical report.html");
+    assert_eq!(read(&dir.join("figures/pareto_front.svg")), svg_before);
+    for (stem, _) in FIGURES {
+        assert!(dir.join(format!("figures/{stem}.svg")).exists());
+    }
+
+    // Without a feasible design the report still builds, and says so.
+    std::fs::remove_file(dir.join("optimize/keypoints.json")).unwrap();
+    let pareto = read(&dir.join("optimize/pareto.csv"));
+    let header = pareto.lines().next().unwrap();
+    std::fs::write(dir.join("optimize/pareto.csv"), format!("{header}\n")).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 0, "{err}");
+    let html = read(&report_path);
+    assert!(html.contains("No feasible design was found"));
+    assert_eq!(html.matches("<figure").count(), FIGURES.len() - 2);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn report_from_a_directory_without_results_says_what_to_do() {
+    let dir = temp_dir("empty");
+    std::fs::create_dir_all(&dir).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", dir.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(err.contains("haulride study"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn study_resumes_an_interrupted_optimisation() {
+    let dir = temp_dir("resume");
+    let d = dir.to_str().unwrap();
+    let opt = dir.join("optimize");
+    // An optimisation stopped after two of four generations, as Ctrl-C
+    // leaves it.
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--pop",
+        "24",
+        "--gens",
+        "4",
+        "--out",
+        opt.to_str().unwrap(),
+        "--quiet",
+        "--stop-after-gen",
+        "2",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    let (code, out, err) = haulride(&["study", "--resume", "--out", d]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("report.html"), "{out}");
+    assert_eq!(read(&opt.join("history.csv")).lines().count(), 1 + 4);
+    assert_eq!(json(&opt.join("run.json"))["evaluations"], 96);
+    let meta = json(&dir.join("study.json"));
+    assert_eq!(meta["budget"], "quick");
+    assert!(dir.join("report.html").exists());
+    // --resume takes the budget from the checkpoint.
+    let (code, _, err) = haulride(&["study", "--resume", "--quick", "--out", d]);
+    assert_eq!(code, 2, "conflicting options are refused: {err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

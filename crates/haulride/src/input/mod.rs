@@ -1,0 +1,9 @@
+//! The inputs, first link of the chain: the truck file ([`truck`]), the
+//! eight strut parameters being tuned ([`design`]), the load case
+//! ([`load`]) and the driving profile with its manoeuvres ([`manoeuvre`]).
+//! Everything downstream (road, model, simulation) is built from these.
+
+pub mod design;
+pub mod load;
+pub mod manoeuvre;
+pub mod truck;

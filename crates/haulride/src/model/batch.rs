@@ -1,0 +1,635 @@
+//! The 10-DOF equations of motion of several designs side by side, in
+//! structure-of-arrays form over [`Lanes`], for the optimisation's fast
+//! path (MODEL.md Sections 2-4).
+//!
+//! The lanes share everything but the struts' gas springs, dampers and end
+//! stops: one load case, one geometry, one set of masses, and one road input
+//! and manoeuvre per instant (the lanes run at the same time on the same
+//! road). [`BatchModel::accelerations`] mirrors [`Model::forces`],
+//! [`Model::generalised_forces`] and [`Model::accelerations`] line by line,
+//! with the same operations in the same order (a scalar factor is written on
+//! the right, `q[5] * x` for `x * q[5]`, which IEEE arithmetic treats
+//! identically), so a lane differs from the scalar model only by the
+//! polytropic power: [`Lanes::powf`] here, `f64::powf` there, both within a
+//! few units in the last place.
+
+use super::equations::{Inertial, Model, RoadInput, N_DOF, N_STATE};
+use crate::lanes::{seed_table, Kernel, Lanes, SeedTable, F4, MAX_LANES};
+
+/// One value per lane (only the first [`BatchModel::lanes`] are meaningful).
+pub type PerLane = [f64; MAX_LANES];
+
+/// States `[q, q_dot]` of the lanes side by side: `y[i][l]` is state `i`
+/// of lane `l`.
+pub type LaneStates = [PerLane; N_STATE];
+
+/// Per-strut force-element constants of every lane (MODEL.md 3.2).
+#[derive(Clone, Copy, Debug, Default)]
+struct StrutLanes {
+    /// `P_g0` (Pa).
+    p0: PerLane,
+    /// `V_g0` (m^3).
+    v0: PerLane,
+    /// `A = A1 - A2` (m^2).
+    area: PerLane,
+    /// `A / V_g0` (1/m).
+    area_over_v0: PerLane,
+    /// Stroke of the low-volume continuation `s_lin` (m).
+    s_lin: PerLane,
+    /// Pressure at `s_lin` (Pa).
+    p_lin: PerLane,
+    /// Slope of the continuation (Pa/m).
+    slope_lin: PerLane,
+    /// Oil coefficient in compression (N s^2/m^2).
+    k_compression: PerLane,
+    /// Oil coefficient in rebound (N s^2/m^2).
+    k_rebound: PerLane,
+    /// End-stop stiffness (N/m).
+    k_stop: PerLane,
+    /// End-stop damping (N s/m).
+    c_stop: PerLane,
+    /// Bump-stop position `s_max` (m).
+    s_max: PerLane,
+}
+
+/// How the polytropic power `(V_g0/V_g)^r` is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum GasLaw {
+    /// `r = 1` (isothermal): `V_g0/V_g`, exactly the scalar value.
+    Isothermal,
+    /// `r = 1.4` (adiabatic, diatomic gas) taken as `7/5`:
+    /// `(V_g/V_g0)^(-7/5)` by [`Lanes::recip_pow_7_5`], without `ln`, `exp`
+    /// or a division. (The `f64` nearest 1.4 lies 9e-17 below 7/5, which
+    /// moves the pressure by less than 3e-16 relative.)
+    SevenFifths,
+    /// Any other `r`: `exp(r ln(V_g0/V_g))` by [`Lanes::powf`].
+    General(f64),
+}
+
+/// The equations of motion of up to [`MAX_LANES`] designs in one load case.
+#[derive(Clone, Debug)]
+pub struct BatchModel {
+    lanes: usize,
+    struts: [StrutLanes; 4],
+    /// Polytropic law (index `r` shared by every lane).
+    law: GasLaw,
+    /// First guesses of [`Lanes::recip_pow_7_5`].
+    seeds: &'static SeedTable,
+    wheelbase: f64,
+    /// Seat point `(x, y)` in the cabin frame (m).
+    seat: (f64, f64),
+    strut_x: [f64; 4],
+    strut_y: [f64; 4],
+    b_sr: f64,
+    rear_tyre_y: [f64; 4],
+    mount_cab_x: [f64; 4],
+    mount_cab_y: [f64; 4],
+    mount_ch_x: [f64; 4],
+    mount_ch_y: [f64; 4],
+    k_t: f64,
+    c_t: f64,
+    k_c: f64,
+    c_c: f64,
+    me_b: f64,
+    me_c: f64,
+    /// Weights `m*g` of cabin, chassis, front wheel end, rear axle (N).
+    w_c: f64,
+    w_b: f64,
+    w_af: f64,
+    w_ar: f64,
+    inv_m: [f64; N_DOF],
+}
+
+impl BatchModel {
+    /// Puts 1 to [`MAX_LANES`] models side by side, lane `l` from
+    /// `models[l]`; the lanes beyond `models.len()` repeat the last model.
+    ///
+    /// # Panics
+    ///
+    /// If there are no models or more than [`MAX_LANES`], or if the models
+    /// differ in anything but their struts (load case, geometry, masses,
+    /// tyres, cabin mounts, polytropic index): such models cannot share a
+    /// road input, and asking for it is a programming error.
+    pub fn new(models: &[&Model]) -> BatchModel {
+        assert!(
+            !models.is_empty() && models.len() <= MAX_LANES,
+            "BatchModel::new: {} models (allowed: 1 to {MAX_LANES})",
+            models.len()
+        );
+        let m0 = models[0];
+        for m in &models[1..] {
+            let same = m.strut_x == m0.strut_x
+                && m.strut_y == m0.strut_y
+                && m.b_sr == m0.b_sr
+                && m.rear_tyre_y == m0.rear_tyre_y
+                && m.mount_cab_x == m0.mount_cab_x
+                && m.mount_cab_y == m0.mount_cab_y
+                && m.mount_ch_x == m0.mount_ch_x
+                && m.mount_ch_y == m0.mount_ch_y
+                && m.tyre == m0.tyre
+                && m.mount == m0.mount
+                && m.me_b == m0.me_b
+                && m.me_c == m0.me_c
+                && m.inv_m == m0.inv_m
+                && m.params.L == m0.params.L
+                && m.params.g == m0.params.g
+                && m.params.r == m0.params.r
+                && m.params.x_seat == m0.params.x_seat
+                && m.params.y_seat == m0.params.y_seat;
+            assert!(
+                same,
+                "BatchModel::new: the lanes differ in more than their struts"
+            );
+        }
+        // The pairs the right-hand side shares work between.
+        let pairs = m0.strut_x[0] == m0.strut_x[1]
+            && m0.strut_x[2] == m0.strut_x[3]
+            && [&m0.mount_ch_x, &m0.mount_cab_x]
+                .iter()
+                .all(|x| x[0] == x[1] && x[2] == x[3])
+            && [&m0.mount_ch_y, &m0.mount_cab_y]
+                .iter()
+                .all(|y| y[0] == y[2] && y[1] == y[3]);
+        assert!(pairs, "BatchModel::new: struts or mounts not in pairs");
+        let mut struts = [StrutLanes::default(); 4];
+        for (j, s) in struts.iter_mut().enumerate() {
+            for l in 0..MAX_LANES {
+                let m = models[l.min(models.len() - 1)];
+                let (g, d, e) = (&m.gas[j], &m.damper[j], &m.stop[j]);
+                assert!(
+                    g.r == m0.params.r,
+                    "BatchModel::new: a gas spring has its own polytropic index"
+                );
+                s.p0[l] = g.p0;
+                s.v0[l] = g.v0;
+                s.area[l] = g.area;
+                s.area_over_v0[l] = g.area / g.v0;
+                s.s_lin[l] = g.s_lin;
+                s.p_lin[l] = g.p_lin;
+                s.slope_lin[l] = g.slope_lin;
+                s.k_compression[l] = d.k_compression;
+                s.k_rebound[l] = d.k_rebound;
+                s.k_stop[l] = e.k;
+                s.c_stop[l] = e.c;
+                s.s_max[l] = e.s_max;
+            }
+        }
+        let p = &m0.params;
+        BatchModel {
+            lanes: models.len(),
+            struts,
+            law: if p.r == 1.0 {
+                GasLaw::Isothermal
+            } else if p.r == 1.4 {
+                GasLaw::SevenFifths
+            } else {
+                GasLaw::General(p.r)
+            },
+            seeds: seed_table(),
+            wheelbase: p.L,
+            seat: (p.x_seat, p.y_seat),
+            strut_x: m0.strut_x,
+            strut_y: m0.strut_y,
+            b_sr: m0.b_sr,
+            rear_tyre_y: m0.rear_tyre_y,
+            mount_cab_x: m0.mount_cab_x,
+            mount_cab_y: m0.mount_cab_y,
+            mount_ch_x: m0.mount_ch_x,
+            mount_ch_y: m0.mount_ch_y,
+            k_t: m0.tyre.k,
+            c_t: m0.tyre.c,
+            k_c: m0.mount.k,
+            c_c: m0.mount.c,
+            me_b: m0.me_b,
+            me_c: m0.me_c,
+            w_c: p.m_c * p.g,
+            w_b: p.m_b * p.g,
+            w_af: p.m_af * p.g,
+            w_ar: p.m_ar * p.g,
+            inv_m: m0.inv_m,
+        }
+    }
+
+    /// The two `x` of the mounts `[front, rear]` (mounts 0, 1 and 2, 3).
+    #[inline(always)]
+    fn mount_pair_x(&self, x: &[f64; 4]) -> [f64; 2] {
+        [x[0], x[2]]
+    }
+
+    /// The two `y` of the mounts `[left, right]` (mounts 0, 2 and 1, 3).
+    #[inline(always)]
+    fn mount_pair_y(&self, y: &[f64; 4]) -> [f64; 2] {
+        [y[0], y[1]]
+    }
+
+    /// Number of models given to [`BatchModel::new`].
+    pub fn lanes(&self) -> usize {
+        self.lanes
+    }
+
+    /// The same model with lane `l` taken from lane `first + l` (the lanes
+    /// past the end repeat the last), for running the upper lanes on a
+    /// kernel with fewer lanes.
+    ///
+    /// # Panics
+    ///
+    /// If `first` is not below [`BatchModel::lanes`].
+    pub fn shifted(&self, first: usize) -> BatchModel {
+        assert!(first < self.lanes, "lane {first} of {}", self.lanes);
+        let mut m = self.clone();
+        m.lanes = self.lanes - first;
+        let shift = |v: &PerLane| -> PerLane {
+            std::array::from_fn(|l| v[(first + l).min(self.lanes - 1)])
+        };
+        for (dst, src) in m.struts.iter_mut().zip(&self.struts) {
+            *dst = StrutLanes {
+                p0: shift(&src.p0),
+                v0: shift(&src.v0),
+                area: shift(&src.area),
+                area_over_v0: shift(&src.area_over_v0),
+                s_lin: shift(&src.s_lin),
+                p_lin: shift(&src.p_lin),
+                slope_lin: shift(&src.slope_lin),
+                k_compression: shift(&src.k_compression),
+                k_rebound: shift(&src.k_rebound),
+                k_stop: shift(&src.k_stop),
+                c_stop: shift(&src.c_stop),
+                s_max: shift(&src.s_max),
+            };
+        }
+        m
+    }
+
+    /// The shared seat point `(x, y)` in the cabin frame (m).
+    pub fn seat(&self) -> (f64, f64) {
+        self.seat
+    }
+
+    /// The shared wheelbase `L` (m).
+    pub fn wheelbase(&self) -> f64 {
+        self.wheelbase
+    }
+
+    /// Accelerations `q_ddot` of the lanes at states `y` under the shared
+    /// road input and manoeuvre; the strut strokes go to `stroke` (m,
+    /// compression positive). Mirrors [`Model::accelerations`].
+    #[inline(always)]
+    pub fn accelerations<V: Lanes>(
+        &self,
+        y: &[V; N_STATE],
+        road: &RoadInput,
+        a: &Inertial,
+        stroke: &mut [V; 4],
+    ) -> [V; N_DOF] {
+        if self.seven_fifths() {
+            self.accelerations_law::<V, true>(y, road, a, stroke)
+        } else {
+            self.accelerations_law::<V, false>(y, road, a, stroke)
+        }
+    }
+
+    /// True when the gas law is `r = 7/5`, the fast case of
+    /// [`BatchModel::accelerations_law`].
+    #[inline(always)]
+    pub(crate) fn seven_fifths(&self) -> bool {
+        self.law == GasLaw::SevenFifths
+    }
+
+    /// [`BatchModel::accelerations`] with the gas-law branch fixed at
+    /// compile time (`SEVEN_FIFTHS` must equal
+    /// [`BatchModel::seven_fifths`]), so that a time loop holds only the
+    /// code of its law.
+    #[inline(always)]
+    pub(crate) fn accelerations_law<V: Lanes, const SEVEN_FIFTHS: bool>(
+        &self,
+        y: &[V; N_STATE],
+        road: &RoadInput,
+        a: &Inertial,
+        stroke: &mut [V; 4],
+    ) -> [V; N_DOF] {
+        debug_assert_eq!(SEVEN_FIFTHS, self.seven_fifths());
+        let (q, v) = (&y[..N_DOF], &y[N_DOF..]);
+        let zero = V::splat(0.0);
+        // A body point `(x, y)` moves by `(z + x theta) + y phi` (MODEL.md
+        // Section 1). The struts and mounts come in pairs with one `x`
+        // (front, rear) or one `y` (left, right), so the partial sums and
+        // products of a pair are formed once: the same values, fewer
+        // operations.
+        // 3.2 struts: s = z_axle_point - z_chassis_point.
+        let axle_z = [q[6], q[7], q[8] + q[9] * self.b_sr, q[8] - q[9] * self.b_sr];
+        let axle_v = [v[6], v[7], v[8] + v[9] * self.b_sr, v[8] - v[9] * self.b_sr];
+        let strut_zx = [q[3] + q[5] * self.strut_x[0], q[3] + q[5] * self.strut_x[2]];
+        let strut_vx = [v[3] + v[5] * self.strut_x[0], v[3] + v[5] * self.strut_x[2]];
+        let mut fs = [zero; 4];
+        for j in 0..4 {
+            let c = &self.struts[j];
+            let zc = strut_zx[j / 2] + q[4] * self.strut_y[j];
+            let vc = strut_vx[j / 2] + v[4] * self.strut_y[j];
+            let s = axle_z[j] - zc;
+            let sd = axle_v[j] - vc;
+            // 3.2 item 1, paper Eqs. (4)-(6): P_g = P_g0 (V_g0/V_g)^r with
+            // V_g = V_g0 - s A, continued linearly beyond V_min. The power
+            // is taken at a stroke clamped into the polytropic range, so
+            // the lanes that are continued linearly stay finite.
+            let (s_lin, area) = (V::load(&c.s_lin), V::load(&c.area));
+            let s_poly = s.min(s_lin);
+            let ratio = if SEVEN_FIFTHS {
+                (V::splat(1.0) - s_poly * V::load(&c.area_over_v0)).recip_pow_7_5(self.seeds)
+            } else {
+                let v0 = V::load(&c.v0);
+                let x = v0 / (v0 - s_poly * area);
+                match self.law {
+                    GasLaw::General(r) => x.powf(r),
+                    _ => x,
+                }
+            };
+            let p_poly = V::load(&c.p0) * ratio;
+            let pressure = if s.lt_bits(s_lin) == V::ALL_BITS {
+                p_poly
+            } else {
+                let p_lin = V::load(&c.p_lin) + V::load(&c.slope_lin) * (s - s_lin);
+                s.select_lt(s_lin, p_poly, p_lin)
+            };
+            let f_gas = pressure * area;
+            // 3.2 item 2, paper Eq. (10): k v |v|, the check valves open in
+            // compression only.
+            let k_oil = sd.select_pos(V::load(&c.k_compression), V::load(&c.k_rebound));
+            let f_oil = k_oil * sd * sd.abs();
+            stroke[j] = s;
+            fs[j] = f_gas + f_oil;
+            // 3.2 item 3: end stops outside 0 <= s <= s_max (their force is
+            // zero, and left out, while no lane touches one).
+            let s_max = V::load(&c.s_max);
+            if (s_max.lt_bits(s) | s.lt_bits(zero)) != 0 {
+                let (k_stop, c_stop) = (V::load(&c.k_stop), V::load(&c.c_stop));
+                let bump = (k_stop * (s - s_max) + c_stop * sd).max(zero);
+                let rebound = (k_stop * s + c_stop * sd).min(zero);
+                fs[j] = fs[j] + s_max.select_lt(s, bump, s.select_lt(zero, rebound, zero));
+            }
+        }
+        // 3.1 tyres: d = q_road - w (compression positive).
+        let tyre = |d: V, dd: V| tyre_force(d, dd, self.k_t, self.c_t);
+        let mut ft = [zero; 6];
+        ft[0] = tyre(V::splat(road.q[0]) - q[6], V::splat(road.q_dot[0]) - v[6]);
+        ft[1] = tyre(V::splat(road.q[1]) - q[7], V::splat(road.q_dot[1]) - v[7]);
+        for k in 0..4 {
+            let track = if k < 2 { 2 } else { 3 };
+            let w = q[8] + q[9] * self.rear_tyre_y[k];
+            let wd = v[8] + v[9] * self.rear_tyre_y[k];
+            ft[2 + k] = tyre(
+                V::splat(road.q[track]) - w,
+                V::splat(road.q_dot[track]) - wd,
+            );
+        }
+        // 3.3 cabin mounts: e = z_chassis_point - z_cabin_point.
+        let (ch_x, ch_y) = (
+            self.mount_pair_x(&self.mount_ch_x),
+            self.mount_pair_y(&self.mount_ch_y),
+        );
+        let (cab_x, cab_y) = (
+            self.mount_pair_x(&self.mount_cab_x),
+            self.mount_pair_y(&self.mount_cab_y),
+        );
+        let zb = point(q[3], q[5], q[4], ch_x, ch_y);
+        let vb = point(v[3], v[5], v[4], ch_x, ch_y);
+        let zc = point(q[0], q[2], q[1], cab_x, cab_y);
+        let vc = point(v[0], v[2], v[1], cab_x, cab_y);
+        let mut fm = [zero; 4];
+        for m in 0..4 {
+            fm[m] = (zb[m] - zc[m]) * self.k_c + (vb[m] - vc[m]) * self.c_c;
+        }
+        // Generalised forces in DOF order, gravity included (d'Alembert,
+        // MODEL.md 2-4), as `Model::generalised_forces`.
+        let sum_m = fm[0] + fm[1] + fm[2] + fm[3];
+        let mut roll_c = zero;
+        let mut pitch_c = zero;
+        let mut roll_b = zero;
+        let mut pitch_b = zero;
+        for m in 0..4 {
+            roll_c = roll_c + fm[m] * self.mount_cab_y[m];
+            pitch_c = pitch_c + fm[m] * self.mount_cab_x[m];
+            roll_b = roll_b - fm[m] * self.mount_ch_y[m];
+            pitch_b = pitch_b - fm[m] * self.mount_ch_x[m];
+        }
+        for j in 0..4 {
+            roll_b = roll_b + fs[j] * self.strut_y[j];
+            pitch_b = pitch_b + fs[j] * self.strut_x[j];
+        }
+        let rear_tyres = ft[2] + ft[3] + ft[4] + ft[5];
+        let mut roll_ar = fs[2] * -self.b_sr + fs[3] * self.b_sr;
+        for k in 0..4 {
+            roll_ar = roll_ar + ft[2 + k] * self.rear_tyre_y[k];
+        }
+        let gf = [
+            sum_m - self.w_c,
+            roll_c + V::splat(self.me_c * a.a_y),
+            pitch_c + V::splat(self.me_c * a.a_x),
+            fs[0] + fs[1] + fs[2] + fs[3] - sum_m - self.w_b,
+            roll_b + V::splat(self.me_b * a.a_y),
+            pitch_b + V::splat(self.me_b * a.a_x),
+            ft[0] - fs[0] - self.w_af,
+            ft[1] - fs[1] - self.w_af,
+            rear_tyres - fs[2] - fs[3] - self.w_ar,
+            roll_ar,
+        ];
+        let mut acc = [zero; N_DOF];
+        for i in 0..N_DOF {
+            acc[i] = gf[i] * self.inv_m[i];
+        }
+        acc
+    }
+
+    /// [`BatchModel::accelerations`] on packed states with a chosen
+    /// [`Kernel`], for benchmarks and tests: reads `y`, writes `acc` and
+    /// `stroke` (one row per DOF or strut, one column per lane).
+    ///
+    /// # Panics
+    ///
+    /// If the CPU lacks the kernel's instruction set.
+    pub fn accelerations_packed(
+        &self,
+        kernel: Kernel,
+        y: &LaneStates,
+        road: &RoadInput,
+        a: &Inertial,
+        acc: &mut [PerLane; N_DOF],
+        stroke: &mut [PerLane; 4],
+    ) {
+        assert!(
+            kernel.available(),
+            "the CPU cannot run the {} kernel",
+            kernel.name()
+        );
+        match kernel {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU has AVX2 (asserted above).
+            Kernel::Avx2 => unsafe { self.packed_avx2(y, road, a, acc, stroke) },
+            #[cfg(all(target_arch = "x86_64", haulride_avx512))]
+            // SAFETY: the CPU has AVX-512F (asserted above).
+            Kernel::Avx512 => unsafe { self.packed_avx512(y, road, a, acc, stroke) },
+            _ => self.packed::<F4>(y, road, a, acc, stroke),
+        }
+    }
+
+    #[inline(always)]
+    fn packed<V: Lanes>(
+        &self,
+        y: &LaneStates,
+        road: &RoadInput,
+        a: &Inertial,
+        acc: &mut [PerLane; N_DOF],
+        stroke: &mut [PerLane; 4],
+    ) {
+        let yv: [V; N_STATE] = std::array::from_fn(|i| V::load(&y[i]));
+        let mut sv = [V::splat(0.0); 4];
+        let av = self.accelerations(&yv, road, a, &mut sv);
+        for i in 0..N_DOF {
+            av[i].store(&mut acc[i]);
+        }
+        for j in 0..4 {
+            sv[j].store(&mut stroke[j]);
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn packed_avx2(
+        &self,
+        y: &LaneStates,
+        road: &RoadInput,
+        a: &Inertial,
+        acc: &mut [PerLane; N_DOF],
+        stroke: &mut [PerLane; 4],
+    ) {
+        self.packed::<crate::lanes::x86::Avx2F4>(y, road, a, acc, stroke)
+    }
+
+    #[cfg(all(target_arch = "x86_64", haulride_avx512))]
+    #[target_feature(enable = "avx512f")]
+    fn packed_avx512(
+        &self,
+        y: &LaneStates,
+        road: &RoadInput,
+        a: &Inertial,
+        acc: &mut [PerLane; N_DOF],
+        stroke: &mut [PerLane; 4],
+    ) {
+        self.packed::<crate::lanes::x86::Avx512F8>(y, road, a, acc, stroke)
+    }
+}
+
+/// The four mount points `(z + theta x) + phi y` of a body, the mounts in
+/// the order front-left, front-right, rear-left, rear-right; `x` is
+/// `[front, rear]`, `y` is `[left, right]`.
+#[inline(always)]
+fn point<V: Lanes>(z: V, theta: V, phi: V, x: [f64; 2], y: [f64; 2]) -> [V; 4] {
+    let zx = [z + theta * x[0], z + theta * x[1]];
+    let py = [phi * y[0], phi * y[1]];
+    [zx[0] + py[0], zx[0] + py[1], zx[1] + py[0], zx[1] + py[1]]
+}
+
+/// Tyre force `max(0, k_t d + c_t d_dot)` (MODEL.md 3.1).
+#[inline(always)]
+fn tyre_force<V: Lanes>(d: V, dd: V, k: f64, c: f64) -> V {
+    (d * k + dd * c).max(V::splat(0.0))
+}
+
+/// Packs up to [`MAX_LANES`] states into lanes; the lanes beyond
+/// `ys.len()` repeat the last state.
+///
+/// # Panics
+///
+/// If `ys` is empty or longer than [`MAX_LANES`].
+pub fn pack_states(ys: &[&[f64; N_STATE]]) -> LaneStates {
+    assert!(!ys.is_empty() && ys.len() <= MAX_LANES);
+    let mut y = [[0.0; MAX_LANES]; N_STATE];
+    for i in 0..N_STATE {
+        for l in 0..MAX_LANES {
+            y[i][l] = ys[l.min(ys.len() - 1)][i];
+        }
+    }
+    y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::load::LoadCase;
+    use crate::input::truck::TruckSpec;
+    use crate::model::{Params, State};
+
+    #[test]
+    fn every_lane_and_kernel_matches_the_scalar_model() {
+        let truck = TruckSpec::cat775();
+        let mut models = vec![];
+        for l in 0..MAX_LANES {
+            let mut t = truck.clone();
+            t.strut.front.P_g0_kpa = 1200.0 + 250.0 * l as f64;
+            t.strut.rear.D_dv_mm = 3.0 + 0.7 * l as f64;
+            models.push(Model::new(&Params::new(&t, LoadCase::Loaded)).with_bump_stops_at(0.25));
+        }
+        let refs: Vec<&Model> = models.iter().collect();
+        let batch = BatchModel::new(&refs);
+        let road = RoadInput {
+            q: [0.01, -0.02, 0.005, 0.03],
+            q_dot: [0.1, -0.3, 0.2, 0.05],
+        };
+        let a = Inertial {
+            a_x: 1.2,
+            a_y: -0.7,
+        };
+        // States reaching every branch: bottomed gas, both stops, lift-off.
+        let mut ys: Vec<State> = vec![[0.0; N_STATE]; MAX_LANES];
+        for (l, y) in ys.iter_mut().enumerate() {
+            for i in 0..N_STATE {
+                y[i] = 0.05 * ((i * 7 + l * 3) as f64).sin();
+            }
+            y[6] = [0.1, 0.3, -0.05, 0.2, 0.0, 0.26, 0.15, -0.1][l];
+            y[8] = [0.1, 0.25, -0.02, 0.18, 0.3, 0.0, 0.12, 0.2][l];
+        }
+        let (mut bottomed, mut on_stop, mut lift) = (false, false, false);
+        for l in 0..MAX_LANES {
+            let f = models[l].forces(&ys[l], &road);
+            bottomed |= f.bottomed.iter().any(|&b| b);
+            on_stop |= f.on_stop.iter().any(|&b| b);
+            lift |= f.tyre.contains(&0.0);
+        }
+        assert!(bottomed && on_stop && lift, "the states miss a branch");
+        let y_refs: Vec<&State> = ys.iter().collect();
+        let packed = pack_states(&y_refs);
+        let mut first: Option<[PerLane; N_DOF]> = None;
+        for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
+            let mut acc = [[0.0; MAX_LANES]; N_DOF];
+            let mut stroke = [[0.0; MAX_LANES]; 4];
+            // The four-lane kernels see lanes 0-3 here.
+            batch.accelerations_packed(kernel, &packed, &road, &a, &mut acc, &mut stroke);
+            for l in 0..kernel.lanes() {
+                let want = models[l].accelerations(&ys[l], &road, &a);
+                let f = models[l].forces(&ys[l], &road);
+                for i in 0..N_DOF {
+                    let err = (acc[i][l] - want[i]).abs() / want[i].abs().max(1e-3);
+                    assert!(
+                        err < 1e-12,
+                        "{kernel:?} lane {l} dof {i}: {} vs {}",
+                        acc[i][l],
+                        want[i]
+                    );
+                }
+                for j in 0..4 {
+                    assert_eq!(stroke[j][l], f.stroke[j]);
+                }
+            }
+            // Every kernel gives the same bits.
+            match &first {
+                None => first = Some(acc),
+                Some(f0) => {
+                    for i in 0..N_DOF {
+                        for l in 0..4 {
+                            assert_eq!(acc[i][l].to_bits(), f0[i][l].to_bits(), "{kernel:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,366 @@
+//! The 10-DOF equations of motion (MODEL.md Sections 1-4): geometry and
+//! force elements precomputed from [`Params`], and the right-hand side as
+//! plain code over fixed-size arrays.
+//!
+//! State order (MODEL.md Section 2): `q = [z_c, phi_c, theta_c, z_b, phi_b,
+//! theta_b, z_af1, z_af2, z_ar, phi_ar]`, state `y = [q, q_dot]`.
+
+use super::params::Params;
+use crate::model::elements::{CabinMount, EndStop, GasSpring, OrificeDamper, Tyre};
+
+/// Number of degrees of freedom.
+pub const N_DOF: usize = 10;
+/// Length of the state vector `[q, q_dot]`.
+pub const N_STATE: usize = 20;
+/// State vector type.
+pub type State = [f64; N_STATE];
+
+/// MODEL.md names of the ten DOFs, in state order.
+pub const DOF_NAMES: [&str; N_DOF] = [
+    "z_c", "phi_c", "theta_c", "z_b", "phi_b", "theta_b", "z_af1", "z_af2", "z_ar", "phi_ar",
+];
+/// Strut names in order.
+pub const STRUT_NAMES: [&str; 4] = ["FL", "FR", "RL", "RR"];
+/// Tyre names in order (MODEL.md 3.1 contact points 1-6).
+pub const TYRE_NAMES: [&str; 6] = ["FL", "FR", "RLo", "RLi", "RRi", "RRo"];
+
+/// Name of state index `i` (`z_c`, ..., `phi_ar_dot`).
+pub fn state_name(i: usize) -> String {
+    if i < N_DOF {
+        DOF_NAMES[i].to_string()
+    } else {
+        format!("{}_dot", DOF_NAMES[i - N_DOF])
+    }
+}
+
+/// Road heights and rates under the tyres at one instant: the left and right
+/// tracks under the front axle and under the rear axle (the inner and outer
+/// tyre of a rear side share their track, MODEL.md Section 7).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RoadInput {
+    /// Heights `[front-left, front-right, rear-left, rear-right]` (m).
+    pub q: [f64; 4],
+    /// Rates `dq/dt` in the same order (m/s).
+    pub q_dot: [f64; 4],
+}
+
+/// Inertial excitation of a manoeuvre (MODEL.md Section 4).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inertial {
+    /// Longitudinal acceleration `a_x`, forward positive (m/s^2).
+    pub a_x: f64,
+    /// Lateral acceleration `a_y`, to the left positive (m/s^2).
+    pub a_y: f64,
+}
+
+/// Every force element's state at one instant (for signals and checks).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Forces {
+    /// Strut strokes, compression positive, 0 = fully extended (m).
+    pub stroke: [f64; 4],
+    /// Stroke rates (m/s).
+    pub stroke_rate: [f64; 4],
+    /// Gas pressures (Pa).
+    pub gas_pressure: [f64; 4],
+    /// In the low-volume continuation.
+    pub bottomed: [bool; 4],
+    /// On an end stop.
+    pub on_stop: [bool; 4],
+    /// Total strut forces, pushing the chassis up (N).
+    pub strut: [f64; 4],
+    /// Gas spring part of the strut forces (N).
+    pub gas: [f64; 4],
+    /// Oil damping part of the strut forces (N).
+    pub oil: [f64; 4],
+    /// Tyre contact forces (N, >= 0).
+    pub tyre: [f64; 6],
+    /// Cabin mount forces, pushing the cabin up (N).
+    pub mount: [f64; 4],
+}
+
+/// The equations of motion of one truck in one load case.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The parameters this model was built from.
+    pub params: Params,
+    /// Gas springs FL, FR, RL, RR.
+    pub gas: [GasSpring; 4],
+    /// Oil dampers FL, FR, RL, RR.
+    pub damper: [OrificeDamper; 4],
+    /// End stops FL, FR, RL, RR.
+    pub stop: [EndStop; 4],
+    /// The tyre (all six alike).
+    pub tyre: Tyre,
+    /// The cabin mount (all four alike).
+    pub mount: CabinMount,
+    /// Strut chassis points, `x = X_b - X` (m) and `y` (m).
+    pub(super) strut_x: [f64; 4],
+    pub(super) strut_y: [f64; 4],
+    /// Rear-axle lateral positions of the rear strut axle points (m).
+    pub(super) b_sr: f64,
+    /// Rear tyre lateral positions `[b_to, b_ti, -b_ti, -b_to]` (m).
+    pub(super) rear_tyre_y: [f64; 4],
+    /// Cabin mounts in the cabin frame `(x_m, y_m)` (m).
+    pub(super) mount_cab_x: [f64; 4],
+    pub(super) mount_cab_y: [f64; 4],
+    /// The chassis points under the mounts, `x = X_b - X`, `y` (m).
+    pub(super) mount_ch_x: [f64; 4],
+    pub(super) mount_ch_y: [f64; 4],
+    /// Manoeuvre moment coefficients `m*e` for chassis and cabin (kg m).
+    pub(super) me_b: f64,
+    pub(super) me_c: f64,
+    /// Inverse masses and inertias in DOF order.
+    pub(super) inv_m: [f64; N_DOF],
+}
+
+impl Model {
+    /// Builds the model; the bump stops sit at each strut's `s_max`.
+    pub fn new(params: &Params) -> Model {
+        let p = params;
+        let strut = |s: &super::params::StrutParams| {
+            let gas = GasSpring::new(s.P_g0, s.V_g0, s.A1 - s.A2, p.r);
+            let damper = OrificeDamper::new(
+                p.rho, s.A2, p.Cd, s.q_dv, s.D_dv, s.q_cv, s.D_cvmax, s.D_ball,
+            );
+            let stop = EndStop {
+                k: p.k_stop,
+                c: p.c_stop,
+                s_max: s.s_max,
+            };
+            (gas, damper, stop)
+        };
+        let (gf, df, sf) = strut(&p.strut_front);
+        let (gr, dr, sr) = strut(&p.strut_rear);
+        let half = 0.5 * p.w_cm;
+        let mount_cab_x = [p.d_cmf, p.d_cmf, -p.d_cmr, -p.d_cmr];
+        let mount_cab_y = [half, -half, half, -half];
+        let mut mount_ch_x = [0.0; 4];
+        let mut mount_ch_y = [0.0; 4];
+        for m in 0..4 {
+            // Physical position: X = X_c - x_m behind the front axle, y = y_c + y_m.
+            mount_ch_x[m] = p.X_b - (p.X_c - mount_cab_x[m]);
+            mount_ch_y[m] = p.y_c + mount_cab_y[m];
+        }
+        Model {
+            params: p.clone(),
+            gas: [gf, gf, gr, gr],
+            damper: [df, df, dr, dr],
+            stop: [sf, sf, sr, sr],
+            tyre: Tyre { k: p.k_t, c: p.c_t },
+            mount: CabinMount { k: p.k_c, c: p.c_c },
+            strut_x: [p.X_b, p.X_b, p.X_b - p.L, p.X_b - p.L],
+            strut_y: [p.b_sf, -p.b_sf, p.b_sr, -p.b_sr],
+            b_sr: p.b_sr,
+            rear_tyre_y: [p.b_to, p.b_ti, -p.b_ti, -p.b_to],
+            mount_cab_x,
+            mount_cab_y,
+            mount_ch_x,
+            mount_ch_y,
+            me_b: p.m_b * (p.h_b - p.h_ra),
+            me_c: p.m_c * (p.h_c - p.h_cm),
+            inv_m: [
+                1.0 / p.m_c,
+                1.0 / p.I_cx,
+                1.0 / p.I_cy,
+                1.0 / p.m_b,
+                1.0 / p.I_bx,
+                1.0 / p.I_by,
+                1.0 / p.m_af,
+                1.0 / p.m_af,
+                1.0 / p.m_ar,
+                1.0 / p.I_arx,
+            ],
+        }
+    }
+
+    /// Moves every bump stop to `s_max` (m): the optimisation puts them at
+    /// the upper bound of its stroke constraint (MODEL.md 3.2 item 3).
+    pub fn with_bump_stops_at(mut self, s_max: f64) -> Model {
+        for s in &mut self.stop {
+            s.s_max = s_max;
+        }
+        self
+    }
+
+    /// The same model with every damper switched off (tyres, cabin mounts,
+    /// oil, stops): a conservative system, used by the energy tests.
+    pub fn without_damping(mut self) -> Model {
+        self.tyre.c = 0.0;
+        self.mount.c = 0.0;
+        for j in 0..4 {
+            self.damper[j] = OrificeDamper {
+                k_compression: 0.0,
+                k_rebound: 0.0,
+            };
+            self.stop[j].c = 0.0;
+        }
+        self
+    }
+
+    /// Masses and inertias in DOF order.
+    pub fn mass_diagonal(&self) -> [f64; N_DOF] {
+        self.inv_m.map(|v| 1.0 / v)
+    }
+
+    /// Every force element at state `y` with road input `road`
+    /// (MODEL.md Section 3).
+    #[inline(always)]
+    pub fn forces(&self, y: &State, road: &RoadInput) -> Forces {
+        let (q, v) = (&y[..N_DOF], &y[N_DOF..]);
+        let mut f = Forces::default();
+        // 3.2 struts: s = z_axle_point - z_chassis_point.
+        let axle_z = [q[6], q[7], q[8] + self.b_sr * q[9], q[8] - self.b_sr * q[9]];
+        let axle_v = [v[6], v[7], v[8] + self.b_sr * v[9], v[8] - self.b_sr * v[9]];
+        for j in 0..4 {
+            let zc = q[3] + self.strut_x[j] * q[5] + self.strut_y[j] * q[4];
+            let vc = v[3] + self.strut_x[j] * v[5] + self.strut_y[j] * v[4];
+            let s = axle_z[j] - zc;
+            let sd = axle_v[j] - vc;
+            let gas = self.gas[j].state(s);
+            let f_gas = gas.pressure * self.gas[j].area;
+            let f_oil = self.damper[j].force(sd);
+            let f_stop = self.stop[j].force(s, sd);
+            f.stroke[j] = s;
+            f.stroke_rate[j] = sd;
+            f.gas_pressure[j] = gas.pressure;
+            f.bottomed[j] = gas.bottomed;
+            f.on_stop[j] = self.stop[j].engaged(s);
+            f.gas[j] = f_gas;
+            f.oil[j] = f_oil;
+            f.strut[j] = f_gas + f_oil + f_stop;
+        }
+        // 3.1 tyres: d = q_road - w (compression positive).
+        f.tyre[0] = self.tyre.force(road.q[0] - q[6], road.q_dot[0] - v[6]);
+        f.tyre[1] = self.tyre.force(road.q[1] - q[7], road.q_dot[1] - v[7]);
+        for k in 0..4 {
+            let track = if k < 2 { 2 } else { 3 };
+            let w = q[8] + self.rear_tyre_y[k] * q[9];
+            let wd = v[8] + self.rear_tyre_y[k] * v[9];
+            f.tyre[2 + k] = self.tyre.force(road.q[track] - w, road.q_dot[track] - wd);
+        }
+        // 3.3 cabin mounts: e = z_chassis_point - z_cabin_point.
+        for m in 0..4 {
+            let zb = q[3] + self.mount_ch_x[m] * q[5] + self.mount_ch_y[m] * q[4];
+            let vb = v[3] + self.mount_ch_x[m] * v[5] + self.mount_ch_y[m] * v[4];
+            let zc = q[0] + self.mount_cab_x[m] * q[2] + self.mount_cab_y[m] * q[1];
+            let vc = v[0] + self.mount_cab_x[m] * v[2] + self.mount_cab_y[m] * v[1];
+            f.mount[m] = self.mount.force(zb - zc, vb - vc);
+        }
+        f
+    }
+
+    /// Generalised forces (N, N m) in DOF order for the element forces `f`
+    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4).
+    #[inline(always)]
+    pub fn generalised_forces(&self, f: &Forces, a: &Inertial) -> [f64; N_DOF] {
+        let p = &self.params;
+        let g = p.g;
+        let fm = &f.mount;
+        let fs = &f.strut;
+        let ft = &f.tyre;
+        let sum_m = fm[0] + fm[1] + fm[2] + fm[3];
+        let mut roll_c = 0.0;
+        let mut pitch_c = 0.0;
+        let mut roll_b = 0.0;
+        let mut pitch_b = 0.0;
+        for m in 0..4 {
+            roll_c += self.mount_cab_y[m] * fm[m];
+            pitch_c += self.mount_cab_x[m] * fm[m];
+            roll_b -= self.mount_ch_y[m] * fm[m];
+            pitch_b -= self.mount_ch_x[m] * fm[m];
+        }
+        for j in 0..4 {
+            roll_b += self.strut_y[j] * fs[j];
+            pitch_b += self.strut_x[j] * fs[j];
+        }
+        let rear_tyres = ft[2] + ft[3] + ft[4] + ft[5];
+        let mut roll_ar = -self.b_sr * fs[2] + self.b_sr * fs[3];
+        for k in 0..4 {
+            roll_ar += self.rear_tyre_y[k] * ft[2 + k];
+        }
+        [
+            sum_m - p.m_c * g,
+            roll_c + self.me_c * a.a_y,
+            pitch_c + self.me_c * a.a_x,
+            fs[0] + fs[1] + fs[2] + fs[3] - sum_m - p.m_b * g,
+            roll_b + self.me_b * a.a_y,
+            pitch_b + self.me_b * a.a_x,
+            ft[0] - fs[0] - p.m_af * g,
+            ft[1] - fs[1] - p.m_af * g,
+            rear_tyres - fs[2] - fs[3] - p.m_ar * g,
+            roll_ar,
+        ]
+    }
+
+    /// Accelerations `q_ddot` at state `y` (MODEL.md Sections 2-4).
+    #[inline(always)]
+    pub fn accelerations(&self, y: &State, road: &RoadInput, a: &Inertial) -> [f64; N_DOF] {
+        let f = self.forces(y, road);
+        self.accelerations_of(&self.generalised_forces(&f, a))
+    }
+
+    /// Accelerations from generalised forces: `Q_i / m_i` (diagonal mass
+    /// matrix, multiplied by the precomputed inverses).
+    #[inline(always)]
+    pub fn accelerations_of(&self, gf: &[f64; N_DOF]) -> [f64; N_DOF] {
+        let mut acc = [0.0; N_DOF];
+        for i in 0..N_DOF {
+            acc[i] = gf[i] * self.inv_m[i];
+        }
+        acc
+    }
+
+    /// Time derivative of the state: `[q_dot, q_ddot]`.
+    #[inline(always)]
+    pub fn derivative(&self, y: &State, road: &RoadInput, a: &Inertial) -> State {
+        let acc = self.accelerations(y, road, a);
+        let mut d = [0.0; N_STATE];
+        d[..N_DOF].copy_from_slice(&y[N_DOF..]);
+        d[N_DOF..].copy_from_slice(&acc);
+        d
+    }
+
+    /// Vertical displacement of the cabin point `(x, y)` (cabin frame) for
+    /// positions `q`: `z_c + x*theta_c + y*phi_c` (MODEL.md Section 1).
+    pub fn cabin_point(&self, q: &[f64], x: f64, y: f64) -> f64 {
+        q[0] + x * q[2] + y * q[1]
+    }
+
+    /// Total mechanical energy (J) at state `y` on a flat road: kinetic,
+    /// gravitational and elastic (gas, tyres, mounts, stops). Conserved
+    /// when the model is [`Model::without_damping`] and the road is flat.
+    pub fn energy(&self, y: &State) -> f64 {
+        let p = &self.params;
+        let (q, v) = (&y[..N_DOF], &y[N_DOF..]);
+        let mass = self.mass_diagonal();
+        let kinetic: f64 = (0..N_DOF).map(|i| 0.5 * mass[i] * v[i] * v[i]).sum();
+        let gravity = p.g * (p.m_c * q[0] + p.m_b * q[3] + p.m_af * (q[6] + q[7]) + p.m_ar * q[8]);
+        let f = self.forces(y, &RoadInput::default());
+        let mut elastic = 0.0;
+        for j in 0..4 {
+            let s = f.stroke[j];
+            elastic += self.gas[j].energy(s);
+            let st = &self.stop[j];
+            if s > st.s_max {
+                elastic += 0.5 * st.k * (s - st.s_max).powi(2);
+            } else if s < 0.0 {
+                elastic += 0.5 * st.k * s * s;
+            }
+        }
+        let mut tyre_d = [0.0; 6];
+        tyre_d[0] = -q[6];
+        tyre_d[1] = -q[7];
+        for k in 0..4 {
+            tyre_d[2 + k] = -(q[8] + self.rear_tyre_y[k] * q[9]);
+        }
+        for d in tyre_d {
+            elastic += 0.5 * self.tyre.k * d.max(0.0).powi(2);
+        }
+        for m in 0..4 {
+            let zb = q[3] + self.mount_ch_x[m] * q[5] + self.mount_ch_y[m] * q[4];
+            let zc = q[0] + self.mount_cab_x[m] * q[2] + self.mount_cab_y[m] * q[1];
+            elastic += 0.5 * self.mount.k * (zb - zc).powi(2);
+        }
+        kinetic + gravity + elastic
+    }
+}

@@ -1,0 +1,366 @@
+//! Assembling `report.html` (and the figure files) from a study's saved
+//! results: metadata, Table 3 and Table 4 beside the paper's, the
+//! whole-body vibration summary and the figures, each with a caption saying
+//! what to look at. The same data always give the same bytes.
+
+use super::data::{files, StudyData};
+use super::figures;
+use super::tables::{
+    changes_table, class_text, gd0_text, pct, reference_note, report_err, table3, table4_ours,
+    table4_paper, wbv_table,
+};
+use crate::error::Result;
+use haulride_plot::{svg_to_png, HtmlReport, Section};
+use std::path::{Path, PathBuf};
+
+/// One figure of the report.
+#[derive(Clone, Debug)]
+pub struct StudyFigure {
+    /// File stem under `figures/`.
+    pub stem: &'static str,
+    /// The SVG document.
+    pub svg: String,
+    /// One-line caption: what the figure shows and what to look at.
+    pub caption: String,
+}
+
+/// The files a report build writes.
+#[derive(Clone, Debug)]
+pub struct ReportFiles {
+    /// `report.html`.
+    pub report: PathBuf,
+    /// `figures/*.svg` (and `.png` when asked).
+    pub figures: Vec<PathBuf>,
+}
+
+/// Stems of every figure file, in report order (the two Pareto figures
+/// need a non-empty front; the others are always drawn).
+pub const FIGURE_STEMS: [&str; 8] = [
+    "road_profiles",
+    "road_psd",
+    "gas_pressure",
+    "pareto_front",
+    "pareto_parameters",
+    "hypervolume",
+    "r_vs_o",
+    "strut_characteristics",
+];
+
+/// Draws every figure of the report.
+pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
+    let points = data.key_points();
+    let road = &data.road;
+    let mut out = vec![
+        StudyFigure {
+            stem: "road_profiles",
+            svg: figures::road_profiles(&data.validation_series).map_err(report_err)?,
+            caption: "Road height under the left and right tyres in the first 30 s of the \
+                      validation runs (paper Fig. 2): the rear axle meets the front axle's \
+                      profile one wheelbase later, and the left and right tracks are only \
+                      partly correlated."
+                .into(),
+        },
+        StudyFigure {
+            stem: "road_psd",
+            svg: figures::road_psd(road).map_err(report_err)?,
+            caption: format!(
+                "Displacement PSD of the generated tracks ({:.0} m, seed {}) on the ISO 8608 \
+                 class bands: the estimates follow the dashed target G_d(n0) = {} with \
+                 slope −2; the fit gives G_d(n0) = {} ({}).",
+                road.length_m,
+                road.seed,
+                gd0_text(road.gd0_m3),
+                gd0_text(road.fitted_gd0_m3),
+                class_text(road.fitted_gd0_m3)
+            ),
+        },
+        StudyFigure {
+            stem: "gas_pressure",
+            svg: figures::gas_pressures(&data.validation_series, &data.validation)
+                .map_err(report_err)?,
+            caption: "Model gas pressure of the four struts over the validation runs (paper \
+                      Fig. 3; no measured time history is available, so the dashed lines give \
+                      the paper's measured RMS): compare each strut's level with its dashed \
+                      line; the model is symmetric left/right, the measurements are not."
+                .into(),
+        },
+        StudyFigure {
+            stem: "hypervolume",
+            svg: figures::hypervolume(&data.history).map_err(report_err)?,
+            caption: "Hypervolume of the feasible front (objectives divided by twice R's, \
+                      reference point (1, 1, 1)) and the feasible share of the population per \
+                      generation: a curve that has flattened means the budget was enough."
+                .into(),
+        },
+    ];
+    // Without a feasible design there is no front to draw.
+    if !data.pareto.is_empty() {
+        out.splice(
+            3..3,
+            [
+                StudyFigure {
+                    stem: "pareto_front",
+                    svg: figures::pareto_front(&data.pareto, &points).map_err(report_err)?,
+                    caption: "The final Pareto front in its three pairwise projections (paper \
+                              Fig. 4) with R the reference design (Table 2), E the ideal point, O the \
+                              member nearest E and A, B, C the least cabin acceleration, roll and \
+                              pitch: see how far R lies from the front and where O sits between A, B \
+                              and C."
+                        .into(),
+                },
+                StudyFigure {
+                    stem: "pareto_parameters",
+                    svg: figures::pareto_parameters(&data.pareto, &points, &data.meta.bounds)
+                        .map_err(report_err)?,
+                    caption: "Each grey line is one design of the front across the eight parameters \
+                              (each axis spans the optimiser's bounds): the parameters where O departs \
+                              from R, and those the front crowds against a bound, are what the \
+                              optimisation changes."
+                        .into(),
+                },
+            ],
+        );
+    }
+    if !data.designs.designs.is_empty() {
+        out.push(StudyFigure {
+            stem: "r_vs_o",
+            svg: figures::r_vs_o(&data.designs).map_err(report_err)?,
+            caption: "R and O in the optimisation runs (paper Fig. 5; start, lane change at \
+                      mid-run, brake): the start and brake drive pitch, the lane change drives \
+                      roll; the legends give each run's RMS."
+                .into(),
+        });
+    }
+    if !data.struts.designs.is_empty() {
+        out.push(StudyFigure {
+            stem: "strut_characteristics",
+            svg: figures::strut_characteristics(&data.struts).map_err(report_err)?,
+            caption: "Gas force against stroke and oil force against stroke velocity of R and \
+                      O: a flatter gas curve is a softer spring, and the steep rebound branch \
+                      (check valves shut) is where the damping orifice acts alone."
+                .into(),
+        });
+    }
+    Ok(out)
+}
+
+fn add_figure(section: &mut Section, figs: &[StudyFigure], stem: &str) -> Result<()> {
+    if let Some(f) = figs.iter().find(|f| f.stem == stem) {
+        section.figure(&f.svg, &f.caption).map_err(report_err)?;
+    }
+    Ok(())
+}
+
+fn secs(v: f64) -> String {
+    if v < 100.0 {
+        format!("{v:.1} s")
+    } else {
+        format!("{v:.0} s ({:.1} min)", v / 60.0)
+    }
+}
+
+fn scenario_text(data: &StudyData) -> String {
+    let sc = &data.meta.scenario;
+    let runs: Vec<String> = sc
+        .cases
+        .iter()
+        .map(|c| {
+            format!(
+                "{} at {:.0} km/h for {:.0} s",
+                c.load, c.speed_kmh, c.duration_s
+            )
+        })
+        .collect();
+    format!(
+        "{}; manoeuvres: {}; road G_d(n0) = {} ({}), seed {}; dt = {} ms",
+        runs.join(" and "),
+        sc.manoeuvres.label(),
+        gd0_text(sc.gd0_m3),
+        class_text(sc.gd0_m3),
+        sc.road_seed,
+        sc.dt_s * 1e3
+    )
+}
+
+/// The whole report as an HTML document.
+pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
+    let m = &data.meta;
+    let points = data.key_points();
+    let mut r = HtmlReport::new(&format!("haulride study: {}", m.truck));
+    r.meta("haulride version", &m.haulride_version)
+        .meta("Truck", &format!("{}; {}", m.truck, m.truck_source))
+        .meta("Optimisation scenario", &scenario_text(data))
+        .meta(
+            "Validation scenario",
+            &format!(
+                "empty at 30 km/h and loaded at 20 km/h, {:.0} s each at constant speed, same road",
+                data.validation.duration_s
+            ),
+        )
+        .meta(
+            "Optimiser",
+            &format!(
+                "NSGA-II, population {} × {} generations = {} designs, seed {} ({} budget{})",
+                m.pop,
+                m.gens,
+                data.run.evaluations,
+                m.optimiser_seed,
+                m.budget,
+                if m.budget == "quick" {
+                    "; the paper's is 400 × 30"
+                } else {
+                    ", as the paper"
+                }
+            ),
+        )
+        .meta(
+            "Wall time",
+            &format!(
+                "{} in all on {} threads: validation {}, optimisation {}, R and O runs {}",
+                secs(m.wall.total_s),
+                m.threads,
+                secs(m.wall.validation_s),
+                secs(m.wall.optimisation_s),
+                secs(m.wall.designs_s)
+            ),
+        );
+
+    let s = r.section("Summary");
+    let mut items = vec![];
+    if let (Some(rp), Some(op)) = (
+        points.iter().find(|p| p.name == "R"),
+        points.iter().find(|p| p.name == "O"),
+    ) {
+        items.push(format!(
+            "Point O against R: cabin acceleration {} %, chassis roll {} %, chassis pitch {} % \
+             (the paper: −4 %, −19 %, −29 %).",
+            pct(op.objectives[0], rp.objectives[0]),
+            pct(op.objectives[1], rp.objectives[1]),
+            pct(op.objectives[2], rp.objectives[2]),
+        ));
+        items.push(format!(
+            "R: {:.3} m/s², {:.3} deg, {:.3} deg (the paper: 1.97 m/s², 0.75 deg, 0.90 deg); \
+             O: {:.3} m/s², {:.3} deg, {:.3} deg.",
+            rp.objectives[0],
+            rp.objectives[1],
+            rp.objectives[2],
+            op.objectives[0],
+            op.objectives[1],
+            op.objectives[2]
+        ));
+    } else {
+        items.push(
+            "No feasible design was found: there is no front, no point O and no Table 4; \
+             see optimize/evaluations.csv for the violations."
+                .to_string(),
+        );
+    }
+    for w in &data.wbv {
+        items.push(format!(
+            "Point {} {}: a_w = {:.2} m/s² (Wk, at the seat), {} for {} h a day.",
+            w.point, w.load, w.a_w_mps2, w.zone, w.exposure_h
+        ));
+    }
+    s.list(&items);
+
+    let s = r.section("Road (paper Figure 2)");
+    s.paragraph(&format!(
+        "One realisation of G_d(n0) = {} serves the validation and every design of the \
+         optimisation.",
+        gd0_text(data.road.gd0_m3)
+    ));
+    add_figure(s, figs, "road_profiles")?;
+    add_figure(s, figs, "road_psd")?;
+
+    let s = r.section("Validation (paper Table 3, Figure 3)");
+    s.table(table3(data)?);
+    add_figure(s, figs, "gas_pressure")?;
+
+    let s = r.section("Optimisation (paper Figure 4, Table 4)");
+    s.paragraph(&format!(
+        "NSGA-II over the eight strut parameters, minimising the RMS cabin vertical \
+         acceleration, chassis roll and chassis pitch combined over both runs, with every \
+         strut's stroke kept in the band; {} designs evaluated, {} in the final front.",
+        data.run.evaluations,
+        data.pareto.len()
+    ));
+    add_figure(s, figs, "pareto_front")?;
+    if points.is_empty() {
+        s.paragraph("No feasible design was found, so there are no key points.");
+    } else {
+        if let Some(note) = reference_note(&points, m.stroke_band_mm) {
+            s.paragraph(&note);
+        }
+        s.table(table4_ours(&points, data.pareto.len())?);
+        if let Some(t) = changes_table(&points)? {
+            s.table(t);
+        }
+    }
+    s.table(table4_paper()?);
+    add_figure(s, figs, "pareto_parameters")?;
+    add_figure(s, figs, "hypervolume")?;
+
+    let s = r.section("R against O (paper Figure 5)");
+    add_figure(s, figs, "r_vs_o")?;
+    add_figure(s, figs, "strut_characteristics")?;
+
+    let s = r.section("Whole-body vibration (ISO 2631-1)");
+    s.paragraph(
+        "The paper judges comfort by the unweighted RMS of the cabin's vertical acceleration \
+         at its centre of gravity; ISO 2631-1 takes the acceleration at the seat (where cabin \
+         roll and pitch add to heave) and weights it with Wk before the RMS, which discounts \
+         content outside roughly 4-12.5 Hz, where Wk is close to one.",
+    );
+    s.table(wbv_table(data)?);
+
+    let s = r.section("Files");
+    s.paragraph("Everything above is rebuilt from these files by `haulride report --from DIR`:");
+    s.list(&[
+        format!("{}: run metadata and wall times", files::META),
+        format!("{}: Table 3", files::VALIDATION),
+        format!(
+            "{}, {}: validation histories and road spectrum",
+            files::VALIDATION_SERIES,
+            files::ROAD_PSD
+        ),
+        format!(
+            "{}/: the optimiser's outputs (pareto.csv, evaluations.csv, history.csv, \
+             keypoints.json, keypoints.md, run.json, checkpoint.json)",
+            files::OPTIMIZE_DIR
+        ),
+        format!(
+            "{}, {}, {}: R and O histories, strut characteristics, whole-body vibration",
+            files::DESIGN_SERIES,
+            files::STRUTS,
+            files::WBV
+        ),
+        format!("{}/: the figures as SVG", files::FIGURES_DIR),
+    ]);
+    Ok(r.to_html())
+}
+
+/// Draws the figures into `dir/figures/` (SVG, and PNG when `png`) and
+/// writes `dir/report.html`.
+pub fn build_report(data: &StudyData, dir: &Path, png: bool) -> Result<ReportFiles> {
+    let figs = figures(data)?;
+    let fig_dir = dir.join(files::FIGURES_DIR);
+    let mut written = vec![];
+    for f in &figs {
+        let path = fig_dir.join(format!("{}.svg", f.stem));
+        haulride_io::write_atomic(&path, f.svg.as_bytes())?;
+        written.push(path);
+        if png {
+            let path = fig_dir.join(format!("{}.png", f.stem));
+            let bytes = svg_to_png(&f.svg).map_err(report_err)?;
+            haulride_io::write_atomic(&path, &bytes)?;
+            written.push(path);
+        }
+    }
+    let html = report_html(data, &figs)?;
+    let report = dir.join(files::REPORT);
+    haulride_io::write_atomic(&report, html.as_bytes())?;
+    Ok(ReportFiles {
+        report,
+        figures: written,
+    })
+}

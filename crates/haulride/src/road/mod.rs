@@ -1,0 +1,69 @@
+//! Road excitation after ISO 8608 (MODEL.md Section 7, paper Section 2.3).
+//!
+//! A road is two parallel tracks (left, right) of vertical profile height
+//! `q(S)` over travelled distance `S`, stored on a uniform grid from `S = 0`
+//! ([`RoadProfile`]) and read by linear interpolation in the simulator's hot
+//! loop ([`RoadProfile::sample`]). It comes either from a random realisation
+//! of an ISO 8608 roughness level ([`RoadSpec`] → [`generate`]) or from a
+//! measured profile in CSV ([`read_csv`]). [`welch_psd`],
+//! [`welch_cross_spectrum`] and [`fit_roughness`] estimate the displacement
+//! PSD, left/right coherence and roughness class of any track, which the tests
+//! use to check the generator against its target.
+//!
+//! # Decisions
+//!
+//! - **Realisation.** Harmonic superposition, paper Eq. (13), with
+//!   `G_d(n) = G_d(n0) (n/n0)^-w`, Eq. (14), `n0 = 0.1 cycles/m`. The
+//!   harmonics sit at `n_k = k*dn` with `dn = 1/(N*dx)`, where the FFT length
+//!   `N` is the smallest power of two holding the grid (so `N*dx > length` and
+//!   the profile never repeats within the road). The sum is evaluated exactly
+//!   on the grid by one inverse FFT that carries both tracks (see
+//!   [`generate`]); [`Harmonics::evaluate`] is the same sum done directly.
+//! - **Reproducibility.** The left phases `alpha_k` come from
+//!   `Rng::with_stream(seed, 1)` and the independent right phases `beta_k` from
+//!   `Rng::with_stream(seed, 2)`, both drawn in increasing `k`. The same
+//!   [`RoadSpec`] always gives the same road on every platform. Changing the
+//!   length, `dx` or the band changes `dn` and hence the whole realisation.
+//! - **Start of the road.** Both tracks are zero for `S < 0` and a generated
+//!   road is multiplied by the fade-in `0.5*(1 - cos(pi*S/fade_in))` for
+//!   `0 <= S < fade_in` (default 10 m), so it starts at zero height and slope.
+//! - **Measured profiles (CSV).** Distances are road distance `S` as given (not
+//!   shifted) and must be `>= 0`; before the first sample the road is flat at
+//!   the first sample's height. So that the road stays continuous with the
+//!   flat ground at `S < 0`, the first sample's height `q_first` is brought in
+//!   smoothly: the imported track is `q(S) - (1 - f(S))*q_first` with the same
+//!   fade `f` over the first `fade_in_m` (default 10 m). Only this constant
+//!   offset is faded; the roughness itself is kept, and a profile that
+//!   already starts at zero height (such as one exported by haulride) is
+//!   imported unchanged. The data are resampled by linear interpolation onto a
+//!   grid of spacing `min(0.05 m, median input spacing)`; the grid stops at
+//!   the last grid point not beyond the last sample.
+//! - **End of the road.** [`RoadProfile::sample`] returns the last heights
+//!   with zero slope beyond the end, but running past the end is an error:
+//!   the simulator must call [`RoadProfile::check_covers`] before a run.
+
+mod csv;
+mod error;
+mod generate;
+mod iso8608;
+mod profile;
+mod psd;
+pub mod source;
+mod spec;
+
+pub use csv::{read_csv, read_csv_str, write_csv, write_csv_to, CsvImportOptions, CSV_HEADER};
+pub use error::RoadError;
+pub use generate::{fade_in_factor, generate, harmonics, Harmonics};
+pub use iso8608::Iso8608Class;
+pub use profile::{RoadProfile, TrackSample, MAX_GRID_POINTS};
+pub use psd::{
+    fit_roughness, welch_cross_spectrum, welch_psd, CrossSpectrum, RoughnessFit, Spectrum,
+    WelchOptions, DEFAULT_SEGMENT_LEN,
+};
+pub use spec::{
+    RoadSpec, DEFAULT_DX_M, DEFAULT_FADE_IN_M, DEFAULT_KAPPA, DEFAULT_LENGTH_M, DEFAULT_N_MAX,
+    DEFAULT_N_MIN, DEFAULT_WAVINESS, MAX_DX_M, N0_CYCLES_PER_M,
+};
+
+/// Result type of the road module.
+pub type Result<T> = std::result::Result<T, RoadError>;

@@ -1,0 +1,196 @@
+//! The fast path of [`Evaluator::evaluate_batch`]: the designs in groups of
+//! four lanes (the last group padded), the groups spread over the rayon
+//! pool, each group integrated together by
+//! [`crate::sim::batch::integrate_batch`] on road inputs evaluated
+//! once per load case and shared by every group.
+//!
+//! A group is computed the same way whatever thread runs it and the groups
+//! are independent, so the results do not depend on the thread count. A
+//! design leaves its group's later runs as soon as it is infeasible, with
+//! the penalties and failure texts of [`Evaluator::evaluate`].
+
+use super::evaluate::{
+    combine, static_excursion, CabinObjective, DesignOutcome, Evaluator, FAILED_RUN_PENALTY,
+    NO_EQUILIBRIUM_PENALTY,
+};
+use crate::comfort::{Weighting, WeightingFilter};
+use crate::error::{Error, Result};
+use crate::input::design::Design;
+use crate::input::truck::TruckSpec;
+use crate::lanes::Kernel;
+use crate::model::batch::{pack_states, BatchModel};
+use crate::model::{solve_equilibrium, state_name, Model, Params, State};
+use crate::sim::batch::{integrate_batch_with, DriveTable, SeatWeighting};
+use crate::sim::Statistics;
+use rayon::prelude::*;
+use std::sync::{Arc, OnceLock};
+
+/// The per-case inputs of an [`Evaluator`], computed once (on the first
+/// batch) and shared by its clones.
+pub(super) type SharedInputs = OnceLock<Arc<Vec<Result<CaseInputs>>>>;
+
+/// What every run of one case is given: its road and manoeuvre inputs and,
+/// for the weighted cabin objective, the seat filter.
+#[derive(Debug)]
+pub(super) struct CaseInputs {
+    table: DriveTable,
+    seat: Option<SeatWeighting>,
+}
+
+/// The inputs of every case of the scenario, or why a case cannot be run
+/// (the errors of the scalar path's `run_case`, in its order: the filter,
+/// then the run's checks).
+fn case_inputs(ev: &Evaluator) -> Vec<Result<CaseInputs>> {
+    let dt = ev.scenario.dt_s;
+    ev.scenario
+        .cases
+        .par_iter()
+        .zip(&ev.profiles)
+        .map(|(case, profile)| {
+            let seat = match ev.scenario.cabin_objective {
+                CabinObjective::Unweighted => None,
+                CabinObjective::Weighted => {
+                    let filter =
+                        WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?;
+                    Some(SeatWeighting::new(&filter))
+                }
+            };
+            let wheelbase = Params::new(&ev.truck, case.load).L;
+            let table = DriveTable::new(&ev.road, wheelbase, profile, dt)?;
+            Ok(CaseInputs { table, seat })
+        })
+        .collect()
+}
+
+/// See [`Evaluator::evaluate_batch`].
+pub(super) fn evaluate_batch(ev: &Evaluator, xs: &[[f64; 8]]) -> Vec<DesignOutcome> {
+    if xs.is_empty() {
+        return vec![];
+    }
+    let tables = ev.batch_inputs.get_or_init(|| Arc::new(case_inputs(ev)));
+    let kernel = Kernel::detect();
+    let groups: Vec<Vec<DesignOutcome>> = xs
+        .par_chunks(kernel.lanes())
+        .map(|group| evaluate_group(ev, kernel, group, tables))
+        .collect();
+    groups.into_iter().flatten().collect()
+}
+
+/// One live lane of a run: design index, model and starting state.
+struct Lane {
+    design: usize,
+    model: Model,
+    y0: State,
+}
+
+/// Up to four designs through every case, together.
+fn evaluate_group(
+    ev: &Evaluator,
+    kernel: Kernel,
+    xs: &[[f64; 8]],
+    tables: &[Result<CaseInputs>],
+) -> Vec<DesignOutcome> {
+    let [lo, hi] = ev.stroke_band;
+    let mut outs: Vec<DesignOutcome> = xs
+        .iter()
+        .map(|x| DesignOutcome {
+            x: *x,
+            objectives: [f64::INFINITY; 3],
+            violation: 0.0,
+            strokes_mm: [f64::NAN; 4],
+            failure: None,
+        })
+        .collect();
+    // `None` once a design is out (bad design, no equilibrium, failed run).
+    let mut trucks: Vec<Option<TruckSpec>> = xs
+        .iter()
+        .zip(&mut outs)
+        .map(
+            |(x, out)| match Design::from_vector(x).apply(&ev.truck, "design") {
+                Ok(t) => Some(t),
+                Err(e) => {
+                    out.violation = FAILED_RUN_PENALTY;
+                    out.failure = Some(e.to_string());
+                    None
+                }
+            },
+        )
+        .collect();
+    let mut stats: Vec<Vec<Statistics>> = vec![vec![]; xs.len()];
+    for (case, table) in ev.scenario.cases.iter().zip(tables) {
+        let mut lanes: Vec<Lane> = vec![];
+        for (d, slot) in trucks.iter_mut().enumerate() {
+            let Some(truck) = slot else { continue };
+            let model = ev.model(truck, case);
+            match solve_equilibrium(&model) {
+                Ok(eq) => lanes.push(Lane {
+                    design: d,
+                    model,
+                    y0: eq.state(),
+                }),
+                Err(e) => {
+                    outs[d].violation = NO_EQUILIBRIUM_PENALTY + static_excursion(&model, lo, hi);
+                    outs[d].failure = Some(format!("{}: {e}", case.load));
+                    *slot = None;
+                }
+            }
+        }
+        if lanes.is_empty() {
+            break;
+        }
+        let inputs = match table {
+            Ok(t) => t,
+            Err(e) => {
+                for lane in &lanes {
+                    outs[lane.design].violation = FAILED_RUN_PENALTY;
+                    outs[lane.design].failure = Some(format!("{}: {e}", case.load));
+                    trucks[lane.design] = None;
+                }
+                continue;
+            }
+        };
+        // Lanes beyond the live ones repeat the last; their results are
+        // dropped.
+        let models: Vec<&Model> = lanes.iter().map(|l| &l.model).collect();
+        let states: Vec<&State> = lanes.iter().map(|l| &l.y0).collect();
+        let batch = BatchModel::new(&models);
+        let run = integrate_batch_with(
+            kernel,
+            &batch,
+            &pack_states(&states),
+            &inputs.table,
+            inputs.seat.as_ref(),
+        );
+        for (k, lane) in lanes.iter().enumerate() {
+            let d = lane.design;
+            match run.failure[k] {
+                Some(f) => {
+                    let e = Error::NonFinite {
+                        time_s: f.time_s,
+                        dof: f.dof,
+                        dof_name: state_name(f.dof),
+                    };
+                    outs[d].violation = FAILED_RUN_PENALTY;
+                    outs[d].failure = Some(format!("{}: {e}", case.load));
+                    trucks[d] = None;
+                }
+                None => stats[d].push(run.lane(k)),
+            }
+        }
+    }
+    for (d, out) in outs.iter_mut().enumerate() {
+        if trucks[d].is_some() {
+            let (mut objectives, strokes, violation) = combine(&stats[d], lo, hi);
+            if ev.scenario.cabin_objective == CabinObjective::Weighted {
+                // As `Evaluator::evaluate`.
+                let t: f64 = stats[d].iter().map(|s| s.duration).sum();
+                let int: f64 = stats[d].iter().map(|s| s.int_seat_weighted2).sum();
+                objectives[0] = (int / t).sqrt();
+            }
+            out.objectives = objectives;
+            out.strokes_mm = strokes;
+            out.violation = violation;
+        }
+    }
+    outs
+}

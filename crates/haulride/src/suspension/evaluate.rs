@@ -1,0 +1,343 @@
+//! One design through the paper's optimisation scenario (MODEL.md Section 8,
+//! paper Sections 3-4): the empty truck at 30 km/h and the loaded truck at
+//! 20 km/h, 50 s each with start, lane change and brake, on one road
+//! realisation shared by every design; objectives combined over both runs.
+
+use crate::comfort::{Weighting, WeightingFilter};
+use crate::error::{Error, Result};
+use crate::input::design::Design;
+use crate::input::load::LoadCase;
+use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
+use crate::input::truck::TruckSpec;
+use crate::model::{Model, Params};
+use crate::road::RoadProfile;
+use crate::sim::scenario::{generated_road, road_length_for, Prepared, PAPER_GD0};
+use crate::sim::{integrate, Statistics, DEFAULT_DT};
+use serde::{Deserialize, Serialize};
+
+/// One run of the scenario.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunCase {
+    /// Load case.
+    pub load: LoadCase,
+    /// Cruise speed (km/h).
+    pub speed_kmh: f64,
+    /// Duration (s).
+    pub duration_s: f64,
+}
+
+/// What the first objective measures.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CabinObjective {
+    /// RMS of the unweighted cabin vertical acceleration at the cabin CG, as
+    /// the paper (its Section 2.2).
+    #[default]
+    Unweighted,
+    /// RMS of the ISO 2631-1 `Wk`-weighted vertical acceleration at the
+    /// driver seat point, i.e. the `a_w` the standard's health evaluation
+    /// uses (MODEL.md Section 9).
+    Weighted,
+}
+
+impl CabinObjective {
+    /// Parses `unweighted` or `weighted`.
+    pub fn parse(text: &str) -> Result<CabinObjective> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "unweighted" => Ok(CabinObjective::Unweighted),
+            "weighted" => Ok(CabinObjective::Weighted),
+            _ => Err(Error::invalid(
+                "command line",
+                "--cabin-objective",
+                text,
+                "must be `unweighted` (the paper's RMS at the cabin CG) or `weighted` (ISO 2631-1 Wk at the seat)",
+            )),
+        }
+    }
+}
+
+/// The optimisation scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TuningScenario {
+    /// What objective 1 measures.
+    #[serde(default)]
+    pub cabin_objective: CabinObjective,
+    /// The runs whose objectives are combined.
+    pub cases: Vec<RunCase>,
+    /// Road level `G_d(n0)` (m^3).
+    pub gd0_m3: f64,
+    /// Road seed (one realisation for every design and every run).
+    pub road_seed: u64,
+    /// Manoeuvres of every run.
+    pub manoeuvres: Manoeuvres,
+    /// Integration step (s).
+    pub dt_s: f64,
+}
+
+impl Default for TuningScenario {
+    /// The paper's study.
+    fn default() -> Self {
+        TuningScenario {
+            cases: vec![
+                RunCase {
+                    load: LoadCase::Empty,
+                    speed_kmh: 30.0,
+                    duration_s: 50.0,
+                },
+                RunCase {
+                    load: LoadCase::Loaded,
+                    speed_kmh: 20.0,
+                    duration_s: 50.0,
+                },
+            ],
+            gd0_m3: PAPER_GD0,
+            road_seed: 1,
+            manoeuvres: Manoeuvres::STANDARD,
+            dt_s: DEFAULT_DT,
+            cabin_objective: CabinObjective::Unweighted,
+        }
+    }
+}
+
+/// What a design achieves in the scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DesignOutcome {
+    /// The eight parameters (order of [`crate::input::design::DESIGN_KEYS`]).
+    pub x: [f64; 8],
+    /// RMS cabin vertical acceleration (m/s^2), roll (deg), pitch (deg),
+    /// each `sqrt(sum_k int x^2 dt / sum_k T_k)`.
+    pub objectives: [f64; 3],
+    /// Stroke constraint violation (m): per strut the worst excursion outside
+    /// the band over all runs, summed over the struts; larger penalties for
+    /// designs without equilibrium or with a failed run.
+    pub violation: f64,
+    /// `[max front, max rear, min front, min rear]` stroke over all runs (mm).
+    pub strokes_mm: [f64; 4],
+    /// Why the design is infeasible beyond its strokes, if it is.
+    pub failure: Option<String>,
+}
+
+impl DesignOutcome {
+    /// True when the design meets every constraint.
+    pub fn feasible(&self) -> bool {
+        self.violation <= 0.0
+    }
+}
+
+/// Penalty base of a design without static equilibrium (m).
+pub const NO_EQUILIBRIUM_PENALTY: f64 = 1.0;
+/// Penalty of a design whose run fails (non-finite state) (m).
+pub const FAILED_RUN_PENALTY: f64 = 10.0;
+
+/// The scenario made ready for many designs: the truck, the stroke band and
+/// the one road realisation.
+///
+/// The fields describe the prepared scenario: make a new evaluator rather
+/// than changing them, since the driving profiles (and, on first use of
+/// [`Evaluator::evaluate_batch`], the road inputs of every step) are
+/// derived from them once.
+#[derive(Clone, Debug)]
+pub struct Evaluator {
+    /// The baseline truck (its struts give the reference design R).
+    pub truck: TruckSpec,
+    /// The scenario.
+    pub scenario: TuningScenario,
+    /// Stroke band `[lower, upper]` (m); the bump stops sit at `upper`.
+    pub stroke_band: [f64; 2],
+    /// The shared road.
+    pub road: RoadProfile,
+    pub(super) profiles: Vec<DrivingProfile>,
+    /// The fast path's per-case inputs, built on first use and shared by
+    /// clones.
+    pub(super) batch_inputs: super::batch::SharedInputs,
+}
+
+impl Evaluator {
+    /// Prepares the scenario for `truck` (road generated once).
+    pub fn new(truck: &TruckSpec, scenario: &TuningScenario) -> Result<Evaluator> {
+        if scenario.cases.is_empty() {
+            return Err(Error::Scenario(
+                "the optimisation scenario has no runs".into(),
+            ));
+        }
+        let profiles = scenario
+            .cases
+            .iter()
+            .map(|c| DrivingProfile::new(c.speed_kmh / 3.6, c.duration_s, scenario.manoeuvres))
+            .collect::<Result<Vec<_>>>()?;
+        let longest = profiles
+            .iter()
+            .map(|p| p.total_distance())
+            .fold(0.0, f64::max);
+        let road = generated_road(
+            truck,
+            scenario.gd0_m3,
+            scenario.road_seed,
+            road_length_for(longest),
+        )?;
+        let b = truck.optimisation.stroke_mm;
+        Ok(Evaluator {
+            truck: truck.clone(),
+            scenario: scenario.clone(),
+            stroke_band: [b[0] * 1e-3, b[1] * 1e-3],
+            road,
+            profiles,
+            batch_inputs: Default::default(),
+        })
+    }
+
+    /// Bounds of the eight variables (truck file's `[optimisation]`).
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        let o = &self.truck.optimisation;
+        let pairs = [
+            o.P_g0_kpa,
+            o.P_g0_kpa,
+            o.V_g0_l,
+            o.V_g0_l,
+            o.D_ball_mm,
+            o.D_ball_mm,
+            o.D_dv_mm,
+            o.D_dv_mm,
+        ];
+        pairs.iter().map(|p| (p[0], p[1])).collect()
+    }
+
+    /// The model of one run for design `x`, bump stops at the band's top.
+    pub(super) fn model(&self, truck: &TruckSpec, case: &RunCase) -> Model {
+        Model::new(&Params::new(truck, case.load)).with_bump_stops_at(self.stroke_band[1])
+    }
+
+    /// Evaluates many designs, in parallel over the rayon pool; the result
+    /// is in the order of `xs` and independent of the thread count.
+    ///
+    /// The fast path of [`Evaluator::evaluate`]: the designs are integrated
+    /// four at a time in structure-of-arrays form
+    /// ([`crate::sim::batch`]) on road inputs evaluated once per
+    /// load case; the objectives agree with `evaluate` to about 1e-12
+    /// relative, and infeasible designs get the same penalties.
+    pub fn evaluate_batch(&self, xs: &[[f64; 8]]) -> Vec<DesignOutcome> {
+        super::batch::evaluate_batch(self, xs)
+    }
+
+    /// One run of the scalar reference path, with the on-the-fly ISO 2631-1
+    /// filter when the cabin objective is weighted.
+    fn run_case(&self, prepared: &Prepared, profile: &DrivingProfile) -> Result<Statistics> {
+        let dt = self.scenario.dt_s;
+        let mut stats = Statistics::new(prepared.equilibrium.q, prepared.seat());
+        if self.scenario.cabin_objective == CabinObjective::Weighted {
+            let filter = WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?;
+            stats = stats.with_seat_filter(filter);
+        }
+        integrate(
+            &prepared.model,
+            &prepared.equilibrium,
+            &self.road,
+            profile,
+            dt,
+            &mut stats,
+        )?;
+        Ok(stats)
+    }
+
+    /// Runs design `x` through every case; never fails: a design that cannot
+    /// be simulated comes back infeasible with a penalty.
+    pub fn evaluate(&self, x: &[f64; 8]) -> DesignOutcome {
+        let mut out = DesignOutcome {
+            x: *x,
+            objectives: [f64::INFINITY; 3],
+            violation: 0.0,
+            strokes_mm: [f64::NAN; 4],
+            failure: None,
+        };
+        let truck = match Design::from_vector(x).apply(&self.truck, "design") {
+            Ok(t) => t,
+            Err(e) => {
+                out.violation = FAILED_RUN_PENALTY;
+                out.failure = Some(e.to_string());
+                return out;
+            }
+        };
+        let [lo, hi] = self.stroke_band;
+        let mut stats: Vec<Statistics> = vec![];
+        for (case, profile) in self.scenario.cases.iter().zip(&self.profiles) {
+            let model = self.model(&truck, case);
+            let prepared = match Prepared::from_model(model.clone()) {
+                Ok(p) => p,
+                Err(e) => {
+                    out.violation = NO_EQUILIBRIUM_PENALTY + static_excursion(&model, lo, hi);
+                    out.failure = Some(format!("{}: {e}", case.load));
+                    return out;
+                }
+            };
+            match self.run_case(&prepared, profile) {
+                Ok(s) => stats.push(s),
+                Err(e) => {
+                    out.violation = FAILED_RUN_PENALTY;
+                    out.failure = Some(format!("{}: {e}", case.load));
+                    return out;
+                }
+            }
+        }
+        let (mut objectives, strokes, violation) = combine(&stats, lo, hi);
+        if self.scenario.cabin_objective == CabinObjective::Weighted {
+            let t: f64 = stats.iter().map(|s| s.duration).sum();
+            let int: f64 = stats.iter().map(|s| s.int_seat_weighted2).sum();
+            objectives[0] = (int / t).sqrt();
+        }
+        out.objectives = objectives;
+        out.strokes_mm = strokes;
+        out.violation = violation;
+        out
+    }
+}
+
+/// Combines run statistics into the objectives, strokes and violation.
+pub fn combine(stats: &[Statistics], lo: f64, hi: f64) -> ([f64; 3], [f64; 4], f64) {
+    let t: f64 = stats.iter().map(|s| s.duration).sum();
+    let rms = |f: &dyn Fn(&Statistics) -> f64| (stats.iter().map(f).sum::<f64>() / t).sqrt();
+    let deg = 180.0 / std::f64::consts::PI;
+    let objectives = [
+        rms(&|s| s.int_cabin_acc2),
+        rms(&|s| s.int_dq2[4]) * deg,
+        rms(&|s| s.int_dq2[5]) * deg,
+    ];
+    let mut smin = [f64::INFINITY; 4];
+    let mut smax = [f64::NEG_INFINITY; 4];
+    for s in stats {
+        for j in 0..4 {
+            smin[j] = smin[j].min(s.stroke_min[j]);
+            smax[j] = smax[j].max(s.stroke_max[j]);
+        }
+    }
+    let mut violation = 0.0;
+    for j in 0..4 {
+        violation += (smax[j] - hi).max(0.0).max(lo - smin[j]);
+    }
+    let strokes = [
+        smax[0].max(smax[1]) * 1e3,
+        smax[2].max(smax[3]) * 1e3,
+        smin[0].min(smin[1]) * 1e3,
+        smin[2].min(smin[3]) * 1e3,
+    ];
+    (objectives, strokes, violation.max(0.0))
+}
+
+/// How far the statically determined strut strokes lie outside the usable
+/// travel (the band, or less where the gas volume runs out first), in m
+/// summed over the struts: it grows with how much gas is missing or in
+/// excess.
+pub(super) fn static_excursion(model: &Model, lo: f64, hi: f64) -> f64 {
+    let loads = crate::model::static_strut_loads(model);
+    (0..4)
+        .map(|j| {
+            let s = model.gas[j].stroke_for_force(loads[j].max(1.0));
+            // Usable travel ends at the band's top or where the gas runs out.
+            let top = hi.min(model.gas[j].s_lin);
+            if s.is_finite() {
+                (s - top).max(0.0).max(lo - s).max(0.0)
+            } else {
+                1.0
+            }
+        })
+        .sum()
+}

@@ -1,0 +1,8 @@
+//! ISO 2631-1 whole-body vibration.
+//!
+//! One test binary for the subject; each file is one part of it.
+
+mod evaluate;
+mod filter_accuracy;
+mod log;
+mod weighting_tables;

@@ -1,0 +1,8 @@
+//! ISO 8608 roads: generation, CSV, profiles and PSD.
+//!
+//! One test binary for the subject; each file is one part of it.
+
+mod csv;
+mod generate;
+mod profile;
+mod psd;

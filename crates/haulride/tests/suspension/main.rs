@@ -1,0 +1,5 @@
+//! The suspension optimisation problem.
+//!
+//! One test binary for the subject; each file is one part of it.
+
+mod problem;

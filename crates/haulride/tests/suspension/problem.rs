@@ -1,0 +1,104 @@
+//! The suspension problem never crashes: designs without equilibrium, with
+//! failed runs or out of the stroke band come back infeasible with a
+//! violation that grows with how far off they are.
+
+use haulride::input::design::Design;
+use haulride::input::truck::TruckSpec;
+use haulride::suspension::{Evaluator, TuningScenario, NO_EQUILIBRIUM_PENALTY};
+
+#[test]
+fn infeasible_designs_get_graded_violations() {
+    let truck = TruckSpec::cat775();
+    let ev = Evaluator::new(&truck, &TuningScenario::default()).unwrap();
+    let r = Design::of_truck(&truck);
+    let base = ev.evaluate(&r);
+    assert!(base.objectives.iter().all(|v| v.is_finite()));
+    // Far too little rear gas for the loaded truck: no equilibrium.
+    let mut little = r;
+    little[1] = 100.0;
+    let mut less = r;
+    less[1] = 50.0;
+    let a = ev.evaluate(&little);
+    let b = ev.evaluate(&less);
+    assert!(a.violation >= NO_EQUILIBRIUM_PENALTY, "{a:?}");
+    assert!(
+        b.violation > a.violation,
+        "less gas must be further off: {} vs {}",
+        b.violation,
+        a.violation
+    );
+    assert!(a.failure.as_deref().unwrap_or("").contains("equilibrium"));
+    // An out-of-range value is caught by the truck checks, not a panic.
+    let mut bad = r;
+    bad[4] = 25.0;
+    let c = ev.evaluate(&bad);
+    assert!(c.violation > 0.0 && c.failure.is_some());
+    // Inside the bounds, designs are simulated and either feasible or
+    // infeasible by their strokes alone.
+    for x in [
+        [1000.0, 1000.0, 6.0, 6.0, 14.0, 14.0, 9.0, 9.0],
+        [3000.0, 3000.0, 2.5, 2.5, 18.0, 18.0, 3.0, 3.0],
+    ] {
+        let o = ev.evaluate(&x);
+        assert!(o.violation.is_finite() && o.violation >= 0.0, "{o:?}");
+        if o.violation > 0.0 && o.failure.is_none() {
+            let [max_f, max_r, min_f, min_r] = o.strokes_mm;
+            assert!(
+                max_f > 250.0 || max_r > 250.0 || min_f < 0.0 || min_r < 0.0,
+                "{o:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn weighted_cabin_objective_is_the_iso_2631_a_w_at_the_seat() {
+    use haulride::comfort::{evaluate, ExposureSettings, Weighting};
+    use haulride::input::load::LoadCase;
+    use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
+    use haulride::sim::scenario::Prepared;
+    use haulride::suspension::{CabinObjective, RunCase};
+    let truck = TruckSpec::cat775();
+    let case = RunCase {
+        load: LoadCase::Empty,
+        speed_kmh: 30.0,
+        duration_s: 50.0,
+    };
+    let scenario = TuningScenario {
+        cases: vec![case],
+        cabin_objective: CabinObjective::Weighted,
+        ..TuningScenario::default()
+    };
+    let ev = Evaluator::new(&truck, &scenario).unwrap();
+    let on_the_fly = ev.evaluate(&Design::of_truck(&truck)).objectives[0];
+    // The same run recorded, then evaluated by the ISO 2631-1 chain offline.
+    let p = Prepared::new(&truck, LoadCase::Empty).unwrap();
+    let profile = DrivingProfile::new(30.0 / 3.6, 50.0, Manoeuvres::STANDARD).unwrap();
+    let (_, series) = p.run_recorded(&ev.road, &profile, 1e-3, 200.0).unwrap();
+    let offline = evaluate(
+        &series.seat_accel,
+        series.full_rate_hz,
+        Weighting::Wk,
+        &ExposureSettings::default(),
+    )
+    .unwrap()
+    .a_w_mps2;
+    assert!(
+        (on_the_fly / offline - 1.0).abs() < 0.01,
+        "{on_the_fly} vs {offline}"
+    );
+    let unweighted = Evaluator::new(
+        &truck,
+        &TuningScenario {
+            cabin_objective: CabinObjective::Unweighted,
+            ..scenario
+        },
+    )
+    .unwrap()
+    .evaluate(&Design::of_truck(&truck))
+    .objectives[0];
+    assert!(
+        on_the_fly < unweighted,
+        "Wk attenuates the 1-1.5 Hz chassis modes"
+    );
+}

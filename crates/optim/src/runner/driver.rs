@@ -1,0 +1,173 @@
+//! Driving a campaign to its end with the outputs of a long run around it:
+//! the campaign's files rewritten after generations (so an interrupted run
+//! can resume), an observer told about every generation that may ask to
+//! stop, and the run's summary (`run.json`).
+//!
+//! The algorithm itself never prints or writes: `optimize` and `study` plug
+//! their progress bars and interrupt handling in as observers.
+
+use super::Result;
+use super::{
+    write_evaluations_csv, write_history_csv, write_pareto_csv, Campaign, Columns, HistoryRow,
+};
+use crate::Problem;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Where a campaign's files go and what they are labelled with.
+#[derive(Clone, Debug)]
+pub struct CampaignFiles {
+    /// Output directory.
+    pub dir: PathBuf,
+    /// Problem name stored in the checkpoint (e.g. `suspension`).
+    pub problem: String,
+    /// Problem context stored in the checkpoint (to rebuild the problem).
+    pub context: serde_json::Value,
+    /// Column names of the CSV files.
+    pub columns: Columns,
+    /// Objective value that marks a design that could not be evaluated
+    /// (its objectives are left empty in `evaluations.csv`).
+    pub failed_objective: f64,
+}
+
+impl CampaignFiles {
+    /// Writes `pareto.csv`, `evaluations.csv`, `history.csv` and
+    /// `checkpoint.json` for the campaign as it stands.
+    pub fn write<P: Problem + ?Sized>(&self, c: &Campaign<'_, P>) -> Result<()> {
+        let front = c.front();
+        write_pareto_csv(&self.dir.join("pareto.csv"), &front, &self.columns)?;
+        write_evaluations_csv(
+            &self.dir.join("evaluations.csv"),
+            &c.archive,
+            &self.columns,
+            self.failed_objective,
+        )?;
+        write_history_csv(&self.dir.join("history.csv"), &c.history)?;
+        c.checkpoint(&self.problem, self.context.clone())
+            .write(&self.dir.join("checkpoint.json"))
+    }
+}
+
+/// What an observer wants after a generation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Flow {
+    /// Go on to the next generation.
+    Continue,
+    /// Write the files and stop (the run can be resumed from them).
+    Stop,
+}
+
+/// How [`drive`] ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ending {
+    /// Every generation is done and the files hold the final state.
+    Finished,
+    /// The observer asked to stop; the files hold the last generation.
+    Stopped,
+}
+
+/// Told about every completed generation, the initial population included.
+pub trait CampaignObserver {
+    /// `row` is the generation just completed, `gens` the run's total.
+    fn generation(&mut self, row: &HistoryRow, gens: usize) -> Flow;
+}
+
+impl<F: FnMut(&HistoryRow, usize) -> Flow> CampaignObserver for F {
+    fn generation(&mut self, row: &HistoryRow, gens: usize) -> Flow {
+        self(row, gens)
+    }
+}
+
+/// Runs `campaign` to its last generation (or until `observer` says stop),
+/// writing its files first, after every generation and at the end.
+///
+/// Writing is skipped after a generation when the last write took more than
+/// a tenth of the time since (long test-problem runs with tiny
+/// generations); the final state is always written.
+pub fn drive<P: Problem + ?Sized>(
+    campaign: &mut Campaign<'_, P>,
+    files: &CampaignFiles,
+    observer: &mut dyn CampaignObserver,
+) -> Result<Ending> {
+    let gens = campaign.settings.gens;
+    let t = Instant::now();
+    files.write(campaign)?;
+    let mut write_cost = t.elapsed().as_secs_f64();
+    let mut last_write = Instant::now();
+    loop {
+        let row = campaign
+            .history
+            .last()
+            .expect("at least the initial generation");
+        let flow = observer.generation(row, gens);
+        if campaign.finished() {
+            return Ok(Ending::Finished);
+        }
+        if flow == Flow::Stop {
+            files.write(campaign)?;
+            return Ok(Ending::Stopped);
+        }
+        campaign.step()?;
+        if last_write.elapsed().as_secs_f64() >= 10.0 * write_cost || campaign.finished() {
+            let t = Instant::now();
+            files.write(campaign)?;
+            write_cost = t.elapsed().as_secs_f64();
+            last_write = Instant::now();
+        }
+    }
+}
+
+/// `run.json`: the summary of a finished campaign.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunSummary {
+    /// Problem name.
+    pub problem: String,
+    /// Optimiser seed.
+    pub seed: u64,
+    /// Population size.
+    pub pop: usize,
+    /// Generations (the initial population counted).
+    pub gens: usize,
+    /// Designs evaluated.
+    pub evaluations: usize,
+    /// Worker threads.
+    pub threads: usize,
+    /// Wall time of the campaign (s), resumed runs included.
+    pub wall_s: f64,
+    /// Feasible non-dominated designs in the final population.
+    pub front_size: usize,
+    /// Hypervolume of the final front in the campaign's fixed frame.
+    pub hypervolume_normalised: f64,
+    /// Inverted generational distance to the true front (test problems).
+    pub igd: Option<f64>,
+    /// Output directory.
+    pub out: String,
+    /// The key points (suspension problem), as in `keypoints.json`.
+    pub keypoints: Option<serde_json::Value>,
+}
+
+impl RunSummary {
+    /// The summary of `campaign` as it stands (no IGD, no key points).
+    pub fn of<P: Problem + ?Sized>(
+        campaign: &Campaign<'_, P>,
+        files: &CampaignFiles,
+        threads: usize,
+    ) -> RunSummary {
+        let last = campaign.history.last().expect("history");
+        RunSummary {
+            problem: files.problem.clone(),
+            seed: campaign.settings.seed,
+            pop: campaign.settings.pop,
+            gens: campaign.settings.gens,
+            evaluations: last.evaluations,
+            threads,
+            wall_s: last.wall_s,
+            front_size: last.front_size,
+            hypervolume_normalised: last.hypervolume,
+            igd: None,
+            out: files.dir.display().to_string(),
+            keypoints: None,
+        }
+    }
+}

@@ -1,0 +1,7 @@
+//! Charts, HTML and PNG output.
+//!
+//! One test binary for the subject; each file is one part of it.
+
+mod charts;
+mod html;
+mod png;
