@@ -1,28 +1,46 @@
 //! # haulride
 //!
 //! Ride simulation and hydropneumatic-suspension optimisation for haul
-//! trucks: the 10-DOF multibody model of a CAT 775 class truck described in
+//! trucks: the 10-DOF multibody model of a CAT 775 class truck defined in
 //! `docs/model.md` (after Silva et al., "A procedure based on multibody
 //! dynamics and genetic algorithm to study the influence of the
 //! hydropneumatic suspension on the cabin vibration of haul trucks").
 //!
-//! Data flow one way along the chain, and the modules mirror it:
+//! A study is one chain, and the modules follow it:
 //!
 //! ```text
-//! input (truck, design, load, manoeuvre)
-//!   -> road (ISO 8608 profiles, files)
-//!   -> model (force elements, parameters, equations of motion, equilibrium)
-//!   -> lanes (the arithmetic the equations run on: f64 or SIMD lanes)
-//!   -> sim (RK4 integration, statistics, time series, seat signal)
-//!   -> comfort (ISO 2631-1 whole-body vibration)
-//!   -> suspension (the eight-parameter optimisation problem, key points)
-//!   -> paper (the published study end to end, its report)
+//! road -> force elements -> equations of motion -> integrator -> signals
+//!      -> metrics -> optimiser -> report
+//!
+//! input       the truck, a design, the load case, the manoeuvres (feed the chain)
+//! road        ISO 8608 realisations and measured profiles        road
+//! model       force elements, parameters, equations of motion,   force elements,
+//!             equilibrium, modes                                 equations of motion
+//! lanes       the number types the equations run on (f64, SIMD)
+//! sim         RK4, statistics, time series, seat signal          integrator, signals
+//! comfort     ISO 2631-1 whole-body vibration                    metrics
+//! suspension  the eight-parameter problem, key points            optimiser (problem)
+//! paper       the published study end to end, its report         report
 //! ```
 //!
-//! The generic optimiser is the crate `haulride-optim`, the charts and
-//! HTML primitives are `haulride-plot`, atomic file output is
-//! `haulride-io`; the command-line tool `haulride` (crate `haulride-cli`)
-//! is a thin layer over this library.
+//! The crates of the workspace (`cargo tree -e normal`, workspace crates
+//! only):
+//!
+//! ```text
+//! haulride-cli          the `haulride` binary, a thin layer over this library
+//! ├── haulride          this crate
+//! │   ├── haulride-io       atomic file output
+//! │   ├── haulride-optim    the generic optimiser (NSGA-II, indicators, runner)
+//! │   │   └── haulride-io
+//! │   └── haulride-plot     charts and HTML primitives
+//! │       └── haulride-io
+//! ├── haulride-io
+//! ├── haulride-optim
+//! └── haulride-plot
+//! ```
+//!
+//! Python bindings, a crate over this one beside `haulride-cli`, arrive in
+//! this round.
 #![warn(missing_docs)]
 // The equations index parallel fixed-size arrays (strut j, tyre k) the way
 // docs/model.md writes them; iterator chains would hide that correspondence.

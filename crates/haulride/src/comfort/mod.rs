@@ -1,5 +1,7 @@
-//! Whole-body vibration evaluation after ISO 2631-1:1997 (MODEL.md
-//! Section 9; paper Section 2.2).
+//! Whole-body vibration after ISO 2631-1:1997, the metrics link of the
+//! chain: a simulated or measured cabin acceleration in, the weighted
+//! r.m.s., MTVV, VDV and the health guidance out (docs/model.md Section 9;
+//! paper Section 2.2).
 //!
 //! Data flow: acceleration record -> [`WeightingFilter`] (Annex A) ->
 //! [`VibrationMetrics`] (Section 6: `a_w`, MTVV, VDV, crest factor) ->
@@ -16,7 +18,7 @@
 //! the nominal band centres) to their printed rounding; the one exception,
 //! `Wd` = 212 at 10 Hz in Table 3, disagrees with the definition (201.7)
 //! and with its neighbours and is taken as a misprint (see
-//! `tests/comfort_weighting_tables.rs`).
+//! `tests/comfort/weighting_tables.rs`).
 //!
 //! # Digital realisation and its accuracy
 //!
@@ -36,7 +38,7 @@
 //!
 //! Achieved digital-vs-analog error at the one-third-octave centres
 //! (worst over `Wk`, `Wd`, `We`, `Wf`; all tested in
-//! `tests/comfort_filter_accuracy.rs` against a 0.1 % bound):
+//! `tests/comfort/filter_accuracy.rs` against a 0.1 % bound):
 //!
 //! | fs | band checked | worst error |
 //! |----|--------------|-------------|

@@ -1,7 +1,8 @@
-//! The inputs, first link of the chain: the truck file ([`truck`]), the
-//! eight strut parameters being tuned ([`design`]), the load case
-//! ([`load`]) and the driving profile with its manoeuvres ([`manoeuvre`]).
-//! Everything downstream (road, model, simulation) is built from these.
+//! The inputs, which feed the chain before its first link: the truck file
+//! ([`truck`]), the eight strut parameters being tuned ([`design`]), the
+//! load case ([`load`], docs/model.md Section 5) and the driving profile
+//! with its manoeuvres ([`manoeuvre`], Section 4). Everything downstream
+//! (road, model, simulation) is built from these.
 
 pub mod design;
 pub mod load;

@@ -1,4 +1,6 @@
-//! Four-lane `f64` arithmetic for the batched equations of motion: four
+//! The arithmetic under the equations of motion and the integrator (not a
+//! link of the chain, the number type its links compute in). Four-lane
+//! `f64` arithmetic for the batched equations of motion: four
 //! designs integrated side by side in structure-of-arrays form. Every
 //! operation is a plain loop over the four lanes, which LLVM turns into
 //! SIMD instructions (AVX2 where the CPU has it, SSE2 otherwise). There are

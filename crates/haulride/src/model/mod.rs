@@ -1,6 +1,8 @@
-//! The model (second link of the chain, after the inputs and the road):
-//! the force elements, resolved parameters of a load case, the 10-DOF equations of
-//! motion, static equilibrium and linearised natural frequencies.
+//! Force elements and equations of motion, the links of the chain after
+//! the road: the force laws ([`elements`]), the resolved parameters of a
+//! load case ([`params`]), the 10-DOF right-hand side, its batched form
+//! ([`batch`]), the static equilibrium and the linearised natural
+//! frequencies (docs/model.md Sections 1-6).
 
 pub mod batch;
 pub mod elements;

@@ -1,7 +1,8 @@
-//! The paper's whole study in one call: the validation (Table 3, Figures 2
-//! and 3), the optimisation (Figure 4, Table 4), R against O (Figure 5),
-//! strut characteristics and whole-body vibration, saved as data files and
-//! drawn into one self-contained `report.html`.
+//! The report, last link of the chain: the paper's whole study in one
+//! call. The validation (Table 3, Figures 2 and 3), the optimisation
+//! (Figure 4, Table 4), R against O (Figure 5), strut characteristics and
+//! whole-body vibration, saved as data files and drawn into one
+//! self-contained `report.html` (scenarios: docs/model.md Section 8).
 //!
 //! * [`pipeline`] runs the stages ([`run_study`]), reusing the optimiser's
 //!   campaign machinery ([`haulride_optim::runner::drive`]) so that `study`'s

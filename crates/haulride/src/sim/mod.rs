@@ -1,6 +1,8 @@
-//! Time integration of one run (MODEL.md Section 11): fixed-step classical
-//! Runge-Kutta 4 from the static equilibrium, with the road read at the
-//! front and rear axle positions and the manoeuvre's inertial loads.
+//! The integrator and the signals, the links between the equations of
+//! motion and the metrics: fixed-step classical Runge-Kutta 4 of a run
+//! (docs/model.md Section 11) from the static equilibrium, with the road
+//! read at the front and rear axle positions and the manoeuvre's inertial
+//! loads.
 //!
 //! What is kept of a run is decided by an [`Observer`]: the statistics of
 //! the summary and the objectives ([`Statistics`]), or full time histories

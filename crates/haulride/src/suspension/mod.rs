@@ -1,5 +1,7 @@
-//! Suspension tuning: the paper's multi-objective optimisation of the eight
-//! strut parameters (MODEL.md Section 8, paper Sections 3-4).
+//! The optimisation problem, the link between the metrics and the
+//! optimiser: the paper's multi-objective tuning of the eight strut
+//! parameters, with three RMS objectives, the stroke constraint and the
+//! key points of a front (docs/model.md Section 8, paper Sections 3-4).
 
 mod batch;
 mod campaign;
