@@ -1,8 +1,8 @@
-//! Criterion benchmarks of the optimisation's hot path, the scalar
-//! reference beside the batched kernels: the right-hand side of the
-//! equations of motion, one 50 s run, one design evaluation (empty and
-//! loaded) and one generation of the paper's problem (400 designs).
-//! Throughputs are per design, so scalar and batched figures compare
+//! Criterion benchmarks of the optimisation's hot path, the one generic
+//! kernel with every lane type (`scalar` is one `f64` lane): the
+//! right-hand side of the equations of motion, one 50 s run, one design
+//! evaluation (empty and loaded) and one generation of the paper's problem
+//! (400 designs). Throughputs are per design, so the figures compare
 //! directly. Sample sizes are small: `cargo bench` takes a few minutes.
 
 use criterion::{
@@ -86,13 +86,6 @@ fn rhs(c: &mut Criterion) {
         .collect();
     let mut g = c.benchmark_group("rhs");
     g.throughput(Throughput::Elements(1));
-    g.bench_function("scalar", |b| {
-        b.iter(|| {
-            prepared[0]
-                .model
-                .accelerations(black_box(&states[0]), &road, &a)
-        })
-    });
     let refs: Vec<&Model> = prepared.iter().map(|p| &p.model).collect();
     let ys: Vec<&State> = states.iter().collect();
     let packed = pack_states(&ys);

@@ -1,5 +1,7 @@
-//! Four-lane `f64` arithmetic for the batched equations of motion: four
-//! designs integrated side by side in structure-of-arrays form. Every
+//! Lane types for the one generic kernel (equations of motion, RK4,
+//! statistics, seat filter): a plain `f64` (one lane, the scalar path) and
+//! four-lane `f64` arithmetic for designs integrated side by side in
+//! structure-of-arrays form. Every
 //! operation is a plain loop over the four lanes, which LLVM turns into
 //! SIMD instructions (AVX2 where the CPU has it, SSE2 otherwise). There are
 //! no fused multiply-adds, so results do not depend on the instruction set.
@@ -497,9 +499,94 @@ impl Lanes for F4 {
     }
 }
 
+/// One lane: a plain `f64`, the scalar case of every generic kernel
+/// (`Model::forces`, `sim::integrate`, `Evaluator::evaluate`). The
+/// operations are those of the other lane types, lane by lane, so a
+/// one-lane run gives bitwise the results of lane `l` of a wide one.
+impl Lanes for f64 {
+    const N: usize = 1;
+    #[inline(always)]
+    fn splat(v: f64) -> f64 {
+        v
+    }
+    #[inline(always)]
+    fn load(src: &[f64; MAX_LANES]) -> f64 {
+        src[0]
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f64; MAX_LANES]) {
+        dst[0] = self;
+    }
+    #[inline(always)]
+    fn min(self, o: f64) -> f64 {
+        if self < o {
+            self
+        } else {
+            o
+        }
+    }
+    #[inline(always)]
+    fn max(self, o: f64) -> f64 {
+        if self > o {
+            self
+        } else {
+            o
+        }
+    }
+    #[inline(always)]
+    fn abs(self) -> f64 {
+        f64::abs(self)
+    }
+    #[inline(always)]
+    fn select_lt(self, bound: f64, a: f64, b: f64) -> f64 {
+        if self < bound {
+            a
+        } else {
+            b
+        }
+    }
+    #[inline(always)]
+    fn select_pos(self, a: f64, b: f64) -> f64 {
+        if self > 0.0 {
+            a
+        } else {
+            b
+        }
+    }
+    #[inline(always)]
+    fn exponent_mantissa(self) -> (f64, f64) {
+        let bits = self.to_bits();
+        (
+            ((bits >> 52) & 0x7ff) as f64,
+            f64::from_bits((bits & 0x000f_ffff_ffff_ffff) | 0x3ff0_0000_0000_0000),
+        )
+    }
+    #[inline(always)]
+    fn exp2_int(self) -> f64 {
+        let k = (self + MAGIC).to_bits().wrapping_sub(MAGIC.to_bits());
+        f64::from_bits(k.wrapping_add(1023) << 52)
+    }
+    #[inline(always)]
+    fn any_nan(self) -> bool {
+        self.is_nan()
+    }
+    #[inline(always)]
+    fn lt_bits(self, o: f64) -> u32 {
+        (self < o) as u32
+    }
+    #[inline(always)]
+    fn lookup(self, table: &SeedTable) -> f64 {
+        let i = (self.to_bits() >> SEED_SHIFT).wrapping_sub(SEED_BASE) as usize;
+        table[i & (SEED_LEN - 1)]
+    }
+}
+
 /// Which build of the batched kernel runs, and with how many lanes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kernel {
+    /// One lane, a plain `f64`: the scalar reference path, one design at a
+    /// time.
+    Scalar,
     /// Portable code over [`F4`] (whatever the compiler makes of it for
     /// the target's baseline instruction set, SSE2 on x86-64): four lanes.
     Portable,
@@ -512,7 +599,12 @@ pub enum Kernel {
 
 impl Kernel {
     /// Every kernel, slowest first.
-    pub const ALL: [Kernel; 3] = [Kernel::Portable, Kernel::Avx2, Kernel::Avx512];
+    pub const ALL: [Kernel; 4] = [
+        Kernel::Scalar,
+        Kernel::Portable,
+        Kernel::Avx2,
+        Kernel::Avx512,
+    ];
 
     /// The fastest kernel this CPU runs.
     pub fn detect() -> Kernel {
@@ -526,7 +618,7 @@ impl Kernel {
     /// True when this CPU has the kernel's instruction set.
     pub fn available(self) -> bool {
         match self {
-            Kernel::Portable => true,
+            Kernel::Scalar | Kernel::Portable => true,
             #[cfg(target_arch = "x86_64")]
             Kernel::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
             #[cfg(all(target_arch = "x86_64", haulride_avx512))]
@@ -539,6 +631,7 @@ impl Kernel {
     /// Number of designs the kernel integrates together.
     pub fn lanes(self) -> usize {
         match self {
+            Kernel::Scalar => 1,
             Kernel::Portable | Kernel::Avx2 => 4,
             Kernel::Avx512 => 8,
         }
@@ -547,6 +640,7 @@ impl Kernel {
     /// Name for reports (`portable`, `avx2`, `avx512`).
     pub fn name(self) -> &'static str {
         match self {
+            Kernel::Scalar => "scalar",
             Kernel::Portable => "portable",
             Kernel::Avx2 => "avx2",
             Kernel::Avx512 => "avx512",

@@ -1,17 +1,15 @@
-//! The 10-DOF equations of motion of several designs side by side, in
-//! structure-of-arrays form over [`Lanes`], for the optimisation's fast
-//! path (MODEL.md Sections 2-4).
+//! The one right-hand side of the 10-DOF equations of motion (MODEL.md
+//! Sections 2-4), generic over the lane type [`Lanes`]: one design with
+//! `V = f64` (what [`Model::forces`] and [`Model::accelerations`] run) or
+//! several designs side by side in structure-of-arrays form (the
+//! optimisation's fast path). Every lane type performs the same IEEE
+//! operations in the same order, so a lane gives bitwise the same numbers
+//! whatever kernel computes it.
 //!
 //! The lanes share everything but the struts' gas springs, dampers and end
 //! stops: one load case, one geometry, one set of masses, and one road input
 //! and manoeuvre per instant (the lanes run at the same time on the same
-//! road). [`BatchModel::accelerations`] mirrors [`Model::forces`],
-//! [`Model::generalised_forces`] and [`Model::accelerations`] line by line,
-//! with the same operations in the same order (a scalar factor is written on
-//! the right, `q[5] * x` for `x * q[5]`, which IEEE arithmetic treats
-//! identically), so a lane differs from the scalar model only by the
-//! polytropic power: [`Lanes::powf`] here, `f64::powf` there, both within a
-//! few units in the last place.
+//! road).
 
 use super::equations::{Inertial, Model, RoadInput, N_DOF, N_STATE};
 use crate::lanes::{seed_table, Kernel, Lanes, SeedTable, F4, MAX_LANES};
@@ -22,6 +20,33 @@ pub type PerLane = [f64; MAX_LANES];
 /// States `[q, q_dot]` of the lanes side by side: `y[i][l]` is state `i`
 /// of lane `l`.
 pub type LaneStates = [PerLane; N_STATE];
+
+/// Every force element's state at one instant, one value per lane: the
+/// generic force view behind the scalar [`super::Forces`], the recorder's
+/// signals and the run statistics.
+#[derive(Clone, Copy, Debug)]
+pub struct LaneForces<V> {
+    /// Strut strokes, compression positive, 0 = fully extended (m).
+    pub stroke: [V; 4],
+    /// Stroke rates (m/s).
+    pub stroke_rate: [V; 4],
+    /// Gas pressures (Pa).
+    pub gas_pressure: [V; 4],
+    /// 1 where the gas spring is in its low-volume continuation, else 0.
+    pub bottomed: [V; 4],
+    /// 1 where the strut is on an end stop, else 0.
+    pub on_stop: [V; 4],
+    /// Total strut forces, pushing the chassis up (N).
+    pub strut: [V; 4],
+    /// Gas spring part of the strut forces (N).
+    pub gas: [V; 4],
+    /// Oil damping part of the strut forces (N).
+    pub oil: [V; 4],
+    /// Tyre contact forces (N, >= 0).
+    pub tyre: [V; 6],
+    /// Cabin mount forces, pushing the cabin up (N).
+    pub mount: [V; 4],
+}
 
 /// Per-strut force-element constants of every lane (MODEL.md 3.2).
 #[derive(Clone, Copy, Debug, Default)]
@@ -272,7 +297,7 @@ impl BatchModel {
 
     /// Accelerations `q_ddot` of the lanes at states `y` under the shared
     /// road input and manoeuvre; the strut strokes go to `stroke` (m,
-    /// compression positive). Mirrors [`Model::accelerations`].
+    /// compression positive).
     #[inline(always)]
     pub fn accelerations<V: Lanes>(
         &self,
@@ -281,46 +306,66 @@ impl BatchModel {
         a: &Inertial,
         stroke: &mut [V; 4],
     ) -> [V; N_DOF] {
+        let f = self.forces(y, road);
+        *stroke = f.stroke;
+        self.accelerations_of(&self.generalised_forces(&f, a))
+    }
+
+    /// Every force element of the lanes at states `y` (MODEL.md Section 3).
+    #[inline(always)]
+    pub fn forces<V: Lanes>(&self, y: &[V; N_STATE], road: &RoadInput) -> LaneForces<V> {
         if self.seven_fifths() {
-            self.accelerations_law::<V, true>(y, road, a, stroke)
+            self.forces_law::<V, true>(y, road)
         } else {
-            self.accelerations_law::<V, false>(y, road, a, stroke)
+            self.forces_law::<V, false>(y, road)
         }
     }
 
     /// True when the gas law is `r = 7/5`, the fast case of
-    /// [`BatchModel::accelerations_law`].
+    /// [`BatchModel::forces_law`].
     #[inline(always)]
     pub(crate) fn seven_fifths(&self) -> bool {
         self.law == GasLaw::SevenFifths
     }
 
-    /// [`BatchModel::accelerations`] with the gas-law branch fixed at
-    /// compile time (`SEVEN_FIFTHS` must equal
-    /// [`BatchModel::seven_fifths`]), so that a time loop holds only the
-    /// code of its law.
+    /// [`BatchModel::forces`] with the gas-law branch fixed at compile time
+    /// (`SEVEN_FIFTHS` must equal [`BatchModel::seven_fifths`]), so that a
+    /// time loop holds only the code of its law. The force view holds every
+    /// element's state; what a caller does not read is never computed (the
+    /// whole kernel is inlined into its time loop).
     #[inline(always)]
-    pub(crate) fn accelerations_law<V: Lanes, const SEVEN_FIFTHS: bool>(
+    pub(crate) fn forces_law<V: Lanes, const SEVEN_FIFTHS: bool>(
         &self,
         y: &[V; N_STATE],
         road: &RoadInput,
-        a: &Inertial,
-        stroke: &mut [V; 4],
-    ) -> [V; N_DOF] {
+    ) -> LaneForces<V> {
         debug_assert_eq!(SEVEN_FIFTHS, self.seven_fifths());
         let (q, v) = (&y[..N_DOF], &y[N_DOF..]);
         let zero = V::splat(0.0);
+        let one = V::splat(1.0);
+        let mut f = LaneForces {
+            stroke: [zero; 4],
+            stroke_rate: [zero; 4],
+            gas_pressure: [zero; 4],
+            bottomed: [zero; 4],
+            on_stop: [zero; 4],
+            strut: [zero; 4],
+            gas: [zero; 4],
+            oil: [zero; 4],
+            tyre: [zero; 6],
+            mount: [zero; 4],
+        };
         // A body point `(x, y)` moves by `(z + x theta) + y phi` (MODEL.md
         // Section 1). The struts and mounts come in pairs with one `x`
         // (front, rear) or one `y` (left, right), so the partial sums and
         // products of a pair are formed once: the same values, fewer
-        // operations.
+        // operations. A scalar factor is written on the right (`q[5] * x`),
+        // which IEEE arithmetic treats as `x * q[5]`.
         // 3.2 struts: s = z_axle_point - z_chassis_point.
         let axle_z = [q[6], q[7], q[8] + q[9] * self.b_sr, q[8] - q[9] * self.b_sr];
         let axle_v = [v[6], v[7], v[8] + v[9] * self.b_sr, v[8] - v[9] * self.b_sr];
         let strut_zx = [q[3] + q[5] * self.strut_x[0], q[3] + q[5] * self.strut_x[2]];
         let strut_vx = [v[3] + v[5] * self.strut_x[0], v[3] + v[5] * self.strut_x[2]];
-        let mut fs = [zero; 4];
         for j in 0..4 {
             let c = &self.struts[j];
             let zc = strut_zx[j / 2] + q[4] * self.strut_y[j];
@@ -334,7 +379,7 @@ impl BatchModel {
             let (s_lin, area) = (V::load(&c.s_lin), V::load(&c.area));
             let s_poly = s.min(s_lin);
             let ratio = if SEVEN_FIFTHS {
-                (V::splat(1.0) - s_poly * V::load(&c.area_over_v0)).recip_pow_7_5(self.seeds)
+                (one - s_poly * V::load(&c.area_over_v0)).recip_pow_7_5(self.seeds)
             } else {
                 let v0 = V::load(&c.v0);
                 let x = v0 / (v0 - s_poly * area);
@@ -355,8 +400,13 @@ impl BatchModel {
             // compression only.
             let k_oil = sd.select_pos(V::load(&c.k_compression), V::load(&c.k_rebound));
             let f_oil = k_oil * sd * sd.abs();
-            stroke[j] = s;
-            fs[j] = f_gas + f_oil;
+            f.stroke[j] = s;
+            f.stroke_rate[j] = sd;
+            f.gas_pressure[j] = pressure;
+            f.bottomed[j] = s.select_lt(s_lin, zero, one);
+            f.gas[j] = f_gas;
+            f.oil[j] = f_oil;
+            f.strut[j] = f_gas + f_oil;
             // 3.2 item 3: end stops outside 0 <= s <= s_max (their force is
             // zero, and left out, while no lane touches one).
             let s_max = V::load(&c.s_max);
@@ -364,19 +414,20 @@ impl BatchModel {
                 let (k_stop, c_stop) = (V::load(&c.k_stop), V::load(&c.c_stop));
                 let bump = (k_stop * (s - s_max) + c_stop * sd).max(zero);
                 let rebound = (k_stop * s + c_stop * sd).min(zero);
-                fs[j] = fs[j] + s_max.select_lt(s, bump, s.select_lt(zero, rebound, zero));
+                f.strut[j] =
+                    f.strut[j] + s_max.select_lt(s, bump, s.select_lt(zero, rebound, zero));
+                f.on_stop[j] = s_max.select_lt(s, one, s.select_lt(zero, one, zero));
             }
         }
         // 3.1 tyres: d = q_road - w (compression positive).
         let tyre = |d: V, dd: V| tyre_force(d, dd, self.k_t, self.c_t);
-        let mut ft = [zero; 6];
-        ft[0] = tyre(V::splat(road.q[0]) - q[6], V::splat(road.q_dot[0]) - v[6]);
-        ft[1] = tyre(V::splat(road.q[1]) - q[7], V::splat(road.q_dot[1]) - v[7]);
+        f.tyre[0] = tyre(V::splat(road.q[0]) - q[6], V::splat(road.q_dot[0]) - v[6]);
+        f.tyre[1] = tyre(V::splat(road.q[1]) - q[7], V::splat(road.q_dot[1]) - v[7]);
         for k in 0..4 {
             let track = if k < 2 { 2 } else { 3 };
             let w = q[8] + q[9] * self.rear_tyre_y[k];
             let wd = v[8] + v[9] * self.rear_tyre_y[k];
-            ft[2 + k] = tyre(
+            f.tyre[2 + k] = tyre(
                 V::splat(road.q[track]) - w,
                 V::splat(road.q_dot[track]) - wd,
             );
@@ -394,12 +445,18 @@ impl BatchModel {
         let vb = point(v[3], v[5], v[4], ch_x, ch_y);
         let zc = point(q[0], q[2], q[1], cab_x, cab_y);
         let vc = point(v[0], v[2], v[1], cab_x, cab_y);
-        let mut fm = [zero; 4];
         for m in 0..4 {
-            fm[m] = (zb[m] - zc[m]) * self.k_c + (vb[m] - vc[m]) * self.c_c;
+            f.mount[m] = (zb[m] - zc[m]) * self.k_c + (vb[m] - vc[m]) * self.c_c;
         }
-        // Generalised forces in DOF order, gravity included (d'Alembert,
-        // MODEL.md 2-4), as `Model::generalised_forces`.
+        f
+    }
+
+    /// Generalised forces (N, N m) in DOF order for the element forces `f`
+    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4).
+    #[inline(always)]
+    pub fn generalised_forces<V: Lanes>(&self, f: &LaneForces<V>, a: &Inertial) -> [V; N_DOF] {
+        let zero = V::splat(0.0);
+        let (fm, fs, ft) = (&f.mount, &f.strut, &f.tyre);
         let sum_m = fm[0] + fm[1] + fm[2] + fm[3];
         let mut roll_c = zero;
         let mut pitch_c = zero;
@@ -420,7 +477,7 @@ impl BatchModel {
         for k in 0..4 {
             roll_ar = roll_ar + ft[2 + k] * self.rear_tyre_y[k];
         }
-        let gf = [
+        [
             sum_m - self.w_c,
             roll_c + V::splat(self.me_c * a.a_y),
             pitch_c + V::splat(self.me_c * a.a_x),
@@ -431,8 +488,14 @@ impl BatchModel {
             ft[1] - fs[1] - self.w_af,
             rear_tyres - fs[2] - fs[3] - self.w_ar,
             roll_ar,
-        ];
-        let mut acc = [zero; N_DOF];
+        ]
+    }
+
+    /// Accelerations from generalised forces: `Q_i / m_i` (diagonal mass
+    /// matrix, multiplied by the precomputed inverses).
+    #[inline(always)]
+    pub fn accelerations_of<V: Lanes>(&self, gf: &[V; N_DOF]) -> [V; N_DOF] {
+        let mut acc = [V::splat(0.0); N_DOF];
         for i in 0..N_DOF {
             acc[i] = gf[i] * self.inv_m[i];
         }
@@ -467,6 +530,7 @@ impl BatchModel {
             #[cfg(all(target_arch = "x86_64", haulride_avx512))]
             // SAFETY: the CPU has AVX-512F (asserted above).
             Kernel::Avx512 => unsafe { self.packed_avx512(y, road, a, acc, stroke) },
+            Kernel::Scalar => self.packed::<f64>(y, road, a, acc, stroke),
             _ => self.packed::<F4>(y, road, a, acc, stroke),
         }
     }
@@ -549,87 +613,4 @@ pub fn pack_states(ys: &[&[f64; N_STATE]]) -> LaneStates {
         }
     }
     y
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::input::load::LoadCase;
-    use crate::input::truck::TruckSpec;
-    use crate::model::{Params, State};
-
-    #[test]
-    fn every_lane_and_kernel_matches_the_scalar_model() {
-        let truck = TruckSpec::cat775();
-        let mut models = vec![];
-        for l in 0..MAX_LANES {
-            let mut t = truck.clone();
-            t.strut.front.P_g0_kpa = 1200.0 + 250.0 * l as f64;
-            t.strut.rear.D_dv_mm = 3.0 + 0.7 * l as f64;
-            models.push(Model::new(&Params::new(&t, LoadCase::Loaded)).with_bump_stops_at(0.25));
-        }
-        let refs: Vec<&Model> = models.iter().collect();
-        let batch = BatchModel::new(&refs);
-        let road = RoadInput {
-            q: [0.01, -0.02, 0.005, 0.03],
-            q_dot: [0.1, -0.3, 0.2, 0.05],
-        };
-        let a = Inertial {
-            a_x: 1.2,
-            a_y: -0.7,
-        };
-        // States reaching every branch: bottomed gas, both stops, lift-off.
-        let mut ys: Vec<State> = vec![[0.0; N_STATE]; MAX_LANES];
-        for (l, y) in ys.iter_mut().enumerate() {
-            for i in 0..N_STATE {
-                y[i] = 0.05 * ((i * 7 + l * 3) as f64).sin();
-            }
-            y[6] = [0.1, 0.3, -0.05, 0.2, 0.0, 0.26, 0.15, -0.1][l];
-            y[8] = [0.1, 0.25, -0.02, 0.18, 0.3, 0.0, 0.12, 0.2][l];
-        }
-        let (mut bottomed, mut on_stop, mut lift) = (false, false, false);
-        for l in 0..MAX_LANES {
-            let f = models[l].forces(&ys[l], &road);
-            bottomed |= f.bottomed.iter().any(|&b| b);
-            on_stop |= f.on_stop.iter().any(|&b| b);
-            lift |= f.tyre.contains(&0.0);
-        }
-        assert!(bottomed && on_stop && lift, "the states miss a branch");
-        let y_refs: Vec<&State> = ys.iter().collect();
-        let packed = pack_states(&y_refs);
-        let mut first: Option<[PerLane; N_DOF]> = None;
-        for kernel in Kernel::ALL.into_iter().filter(|k| k.available()) {
-            let mut acc = [[0.0; MAX_LANES]; N_DOF];
-            let mut stroke = [[0.0; MAX_LANES]; 4];
-            // The four-lane kernels see lanes 0-3 here.
-            batch.accelerations_packed(kernel, &packed, &road, &a, &mut acc, &mut stroke);
-            for l in 0..kernel.lanes() {
-                let want = models[l].accelerations(&ys[l], &road, &a);
-                let f = models[l].forces(&ys[l], &road);
-                for i in 0..N_DOF {
-                    let err = (acc[i][l] - want[i]).abs() / want[i].abs().max(1e-3);
-                    assert!(
-                        err < 1e-12,
-                        "{kernel:?} lane {l} dof {i}: {} vs {}",
-                        acc[i][l],
-                        want[i]
-                    );
-                }
-                for j in 0..4 {
-                    assert_eq!(stroke[j][l], f.stroke[j]);
-                }
-            }
-            // Every kernel gives the same bits.
-            match &first {
-                None => first = Some(acc),
-                Some(f0) => {
-                    for i in 0..N_DOF {
-                        for l in 0..4 {
-                            assert_eq!(acc[i][l].to_bits(), f0[i][l].to_bits(), "{kernel:?}");
-                        }
-                    }
-                }
-            }
-        }
-    }
 }

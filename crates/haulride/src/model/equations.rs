@@ -1,10 +1,12 @@
-//! The 10-DOF equations of motion (MODEL.md Sections 1-4): geometry and
-//! force elements precomputed from [`Params`], and the right-hand side as
-//! plain code over fixed-size arrays.
+//! The 10-DOF equations of motion (MODEL.md Sections 1-4) of one truck in
+//! one load case: geometry and force elements precomputed from [`Params`].
+//! The right-hand side is the generic kernel of [`super::batch`], run here
+//! with one `f64` lane.
 //!
 //! State order (MODEL.md Section 2): `q = [z_c, phi_c, theta_c, z_b, phi_b,
 //! theta_b, z_af1, z_af2, z_ar, phi_ar]`, state `y = [q, q_dot]`.
 
+use super::batch::{BatchModel, LaneForces};
 use super::params::Params;
 use crate::model::elements::{CabinMount, EndStop, GasSpring, OrificeDamper, Tyre};
 
@@ -76,6 +78,43 @@ pub struct Forces {
     pub tyre: [f64; 6],
     /// Cabin mount forces, pushing the cabin up (N).
     pub mount: [f64; 4],
+}
+
+impl From<&LaneForces<f64>> for Forces {
+    /// The one-lane force view with its 0/1 indicators as flags.
+    fn from(f: &LaneForces<f64>) -> Forces {
+        Forces {
+            stroke: f.stroke,
+            stroke_rate: f.stroke_rate,
+            gas_pressure: f.gas_pressure,
+            bottomed: f.bottomed.map(|b| b != 0.0),
+            on_stop: f.on_stop.map(|b| b != 0.0),
+            strut: f.strut,
+            gas: f.gas,
+            oil: f.oil,
+            tyre: f.tyre,
+            mount: f.mount,
+        }
+    }
+}
+
+impl Forces {
+    /// The same forces as the kernel's one-lane view.
+    fn lanes(&self) -> LaneForces<f64> {
+        let flag = |b: bool| if b { 1.0 } else { 0.0 };
+        LaneForces {
+            stroke: self.stroke,
+            stroke_rate: self.stroke_rate,
+            gas_pressure: self.gas_pressure,
+            bottomed: self.bottomed.map(flag),
+            on_stop: self.on_stop.map(flag),
+            strut: self.strut,
+            gas: self.gas,
+            oil: self.oil,
+            tyre: self.tyre,
+            mount: self.mount,
+        }
+    }
 }
 
 /// The equations of motion of one truck in one load case.
@@ -202,116 +241,39 @@ impl Model {
         self.inv_m.map(|v| 1.0 / v)
     }
 
+    /// The one-lane kernel of this model: the generic right-hand side
+    /// ([`BatchModel`]) with `V = f64`, which every scalar evaluation below
+    /// runs.
+    pub fn kernel(&self) -> BatchModel {
+        BatchModel::new(&[self])
+    }
+
     /// Every force element at state `y` with road input `road`
-    /// (MODEL.md Section 3).
-    #[inline(always)]
+    /// (MODEL.md Section 3), from the generic kernel.
     pub fn forces(&self, y: &State, road: &RoadInput) -> Forces {
-        let (q, v) = (&y[..N_DOF], &y[N_DOF..]);
-        let mut f = Forces::default();
-        // 3.2 struts: s = z_axle_point - z_chassis_point.
-        let axle_z = [q[6], q[7], q[8] + self.b_sr * q[9], q[8] - self.b_sr * q[9]];
-        let axle_v = [v[6], v[7], v[8] + self.b_sr * v[9], v[8] - self.b_sr * v[9]];
-        for j in 0..4 {
-            let zc = q[3] + self.strut_x[j] * q[5] + self.strut_y[j] * q[4];
-            let vc = v[3] + self.strut_x[j] * v[5] + self.strut_y[j] * v[4];
-            let s = axle_z[j] - zc;
-            let sd = axle_v[j] - vc;
-            let gas = self.gas[j].state(s);
-            let f_gas = gas.pressure * self.gas[j].area;
-            let f_oil = self.damper[j].force(sd);
-            let f_stop = self.stop[j].force(s, sd);
-            f.stroke[j] = s;
-            f.stroke_rate[j] = sd;
-            f.gas_pressure[j] = gas.pressure;
-            f.bottomed[j] = gas.bottomed;
-            f.on_stop[j] = self.stop[j].engaged(s);
-            f.gas[j] = f_gas;
-            f.oil[j] = f_oil;
-            f.strut[j] = f_gas + f_oil + f_stop;
-        }
-        // 3.1 tyres: d = q_road - w (compression positive).
-        f.tyre[0] = self.tyre.force(road.q[0] - q[6], road.q_dot[0] - v[6]);
-        f.tyre[1] = self.tyre.force(road.q[1] - q[7], road.q_dot[1] - v[7]);
-        for k in 0..4 {
-            let track = if k < 2 { 2 } else { 3 };
-            let w = q[8] + self.rear_tyre_y[k] * q[9];
-            let wd = v[8] + self.rear_tyre_y[k] * v[9];
-            f.tyre[2 + k] = self.tyre.force(road.q[track] - w, road.q_dot[track] - wd);
-        }
-        // 3.3 cabin mounts: e = z_chassis_point - z_cabin_point.
-        for m in 0..4 {
-            let zb = q[3] + self.mount_ch_x[m] * q[5] + self.mount_ch_y[m] * q[4];
-            let vb = v[3] + self.mount_ch_x[m] * v[5] + self.mount_ch_y[m] * v[4];
-            let zc = q[0] + self.mount_cab_x[m] * q[2] + self.mount_cab_y[m] * q[1];
-            let vc = v[0] + self.mount_cab_x[m] * v[2] + self.mount_cab_y[m] * v[1];
-            f.mount[m] = self.mount.force(zb - zc, vb - vc);
-        }
-        f
+        Forces::from(&self.kernel().forces::<f64>(y, road))
     }
 
     /// Generalised forces (N, N m) in DOF order for the element forces `f`
-    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4).
-    #[inline(always)]
+    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4),
+    /// from the generic kernel.
     pub fn generalised_forces(&self, f: &Forces, a: &Inertial) -> [f64; N_DOF] {
-        let p = &self.params;
-        let g = p.g;
-        let fm = &f.mount;
-        let fs = &f.strut;
-        let ft = &f.tyre;
-        let sum_m = fm[0] + fm[1] + fm[2] + fm[3];
-        let mut roll_c = 0.0;
-        let mut pitch_c = 0.0;
-        let mut roll_b = 0.0;
-        let mut pitch_b = 0.0;
-        for m in 0..4 {
-            roll_c += self.mount_cab_y[m] * fm[m];
-            pitch_c += self.mount_cab_x[m] * fm[m];
-            roll_b -= self.mount_ch_y[m] * fm[m];
-            pitch_b -= self.mount_ch_x[m] * fm[m];
-        }
-        for j in 0..4 {
-            roll_b += self.strut_y[j] * fs[j];
-            pitch_b += self.strut_x[j] * fs[j];
-        }
-        let rear_tyres = ft[2] + ft[3] + ft[4] + ft[5];
-        let mut roll_ar = -self.b_sr * fs[2] + self.b_sr * fs[3];
-        for k in 0..4 {
-            roll_ar += self.rear_tyre_y[k] * ft[2 + k];
-        }
-        [
-            sum_m - p.m_c * g,
-            roll_c + self.me_c * a.a_y,
-            pitch_c + self.me_c * a.a_x,
-            fs[0] + fs[1] + fs[2] + fs[3] - sum_m - p.m_b * g,
-            roll_b + self.me_b * a.a_y,
-            pitch_b + self.me_b * a.a_x,
-            ft[0] - fs[0] - p.m_af * g,
-            ft[1] - fs[1] - p.m_af * g,
-            rear_tyres - fs[2] - fs[3] - p.m_ar * g,
-            roll_ar,
-        ]
+        self.kernel().generalised_forces::<f64>(&f.lanes(), a)
     }
 
     /// Accelerations `q_ddot` at state `y` (MODEL.md Sections 2-4).
-    #[inline(always)]
     pub fn accelerations(&self, y: &State, road: &RoadInput, a: &Inertial) -> [f64; N_DOF] {
-        let f = self.forces(y, road);
-        self.accelerations_of(&self.generalised_forces(&f, a))
+        let mut stroke = [0.0; 4];
+        self.kernel().accelerations::<f64>(y, road, a, &mut stroke)
     }
 
     /// Accelerations from generalised forces: `Q_i / m_i` (diagonal mass
     /// matrix, multiplied by the precomputed inverses).
-    #[inline(always)]
     pub fn accelerations_of(&self, gf: &[f64; N_DOF]) -> [f64; N_DOF] {
-        let mut acc = [0.0; N_DOF];
-        for i in 0..N_DOF {
-            acc[i] = gf[i] * self.inv_m[i];
-        }
-        acc
+        std::array::from_fn(|i| gf[i] * self.inv_m[i])
     }
 
     /// Time derivative of the state: `[q_dot, q_ddot]`.
-    #[inline(always)]
     pub fn derivative(&self, y: &State, road: &RoadInput, a: &Inertial) -> State {
         let acc = self.accelerations(y, road, a);
         let mut d = [0.0; N_STATE];

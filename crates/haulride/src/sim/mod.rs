@@ -1,28 +1,34 @@
-//! Time integration of one run (MODEL.md Section 11): fixed-step classical
+//! Time integration (MODEL.md Section 11): fixed-step classical
 //! Runge-Kutta 4 from the static equilibrium, with the road read at the
-//! front and rear axle positions and the manoeuvre's inertial loads.
+//! front and rear axle positions and the manoeuvre's inertial loads. One
+//! time loop ([`rk4`]), generic over the lane type: one run with `f64`
+//! ([`integrate`], [`scenario::Prepared`]) or several designs side by side
+//! ([`batch`], the optimisation's fast path).
 //!
-//! What is kept of a run is decided by an [`Observer`]: the statistics of
-//! the summary and the objectives ([`Statistics`]), or full time histories
-//! ([`Recorder`]). The integration loop itself stores nothing. A recorded
+//! What is kept of a run is decided by an observer: the statistics of
+//! the summary and the objectives ([`LaneStats`], giving [`Statistics`]), or
+//! full time histories ([`Recorder`], an [`Observer`] of one run). The
+//! integration loop itself stores nothing. A recorded
 //! run's cabin acceleration is evaluated after ISO 2631-1 by [`CabinWbv`].
 
 pub mod batch;
 mod recorder;
+pub mod rk4;
 pub mod scenario;
 mod stats;
 mod summary;
 mod wbv;
 
 pub use recorder::{Recorder, TimeSeries};
-pub use stats::Statistics;
+pub use stats::{LaneStats, SeatWeighting, Statistics};
 pub use summary::{StrutSummary, Summary, TyreSummary};
 pub use wbv::{CabinWbv, MeasurementPoint};
 
 use crate::error::{Error, Result};
 use crate::input::manoeuvre::{DrivingProfile, Kinematics};
-use crate::model::{Equilibrium, Forces, Model, RoadInput, State, N_DOF, N_STATE};
+use crate::model::{Equilibrium, Forces, Model, RoadInput, State, N_DOF};
 use crate::road::RoadProfile;
+use rk4::{Drive, LaneObserver, LaneStep};
 
 /// Default integration step (s), MODEL.md Section 11.
 pub const DEFAULT_DT: f64 = 1e-3;
@@ -72,10 +78,6 @@ pub fn road_input(road: &RoadProfile, wheelbase: f64, s: f64, v: f64) -> RoadInp
     }
 }
 
-fn first_non_finite(y: &State) -> Option<usize> {
-    y.iter().position(|v| !v.is_finite())
-}
-
 /// Number of steps of a run of `duration` with step `dt`.
 pub fn step_count(duration: f64, dt: f64) -> usize {
     (duration / dt).round().max(1.0) as usize
@@ -103,6 +105,77 @@ pub(crate) fn check_run(road: &RoadProfile, profile: &DrivingProfile, dt: f64) -
     Ok(())
 }
 
+/// The inputs of one run evaluated as the time loop reaches them.
+pub(crate) struct LiveDrive<'a> {
+    road: &'a RoadProfile,
+    wheelbase: f64,
+    profile: &'a DrivingProfile,
+    dt: f64,
+}
+
+impl Drive for LiveDrive<'_> {
+    type Input = (RoadInput, Kinematics);
+    #[inline(always)]
+    fn input(&mut self, k: usize) -> (RoadInput, Kinematics) {
+        let kin = self.profile.at(rk4::entry_time(k, self.dt));
+        (
+            road_input(self.road, self.wheelbase, kin.distance, kin.speed),
+            kin,
+        )
+    }
+}
+
+/// The one-lane run of `model` from the static equilibrium `eq` over the
+/// driving profile, every step point fed to `observer`: the time loop of
+/// [`rk4`] with `V = f64`.
+pub(crate) fn integrate_lane<O: LaneObserver<f64, (RoadInput, Kinematics)>>(
+    model: &Model,
+    eq: &Equilibrium,
+    road: &RoadProfile,
+    profile: &DrivingProfile,
+    dt: f64,
+    observer: &mut O,
+) -> Result<()> {
+    check_run(road, profile, dt)?;
+    let n = step_count(profile.duration, dt);
+    let mut drive = LiveDrive {
+        road,
+        wheelbase: model.params.L,
+        profile,
+        dt,
+    };
+    let failure = rk4::run(&model.kernel(), &eq.state(), dt, n, &mut drive, observer);
+    match failure[0] {
+        Some(f) => Err(Error::NonFinite {
+            time_s: f.time_s,
+            dof: f.dof,
+            dof_name: crate::model::state_name(f.dof),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// An [`Observer`] seen by the one-lane time loop: the generic step with
+/// its force view as [`Forces`].
+pub(crate) struct ScalarObserver<'o, O: ?Sized>(pub(crate) &'o mut O);
+
+impl<O: Observer + ?Sized> LaneObserver<f64, (RoadInput, Kinematics)> for ScalarObserver<'_, O> {
+    #[inline]
+    fn observe(&mut self, s: &LaneStep<'_, f64, (RoadInput, Kinematics)>) {
+        let forces = Forces::from(s.forces);
+        self.0.observe(&StepView {
+            index: s.index,
+            time: s.time,
+            weight: s.weight,
+            state: s.state,
+            accel: s.accel,
+            forces: &forces,
+            kinematics: &s.input.1,
+            road: &s.input.0,
+        });
+    }
+}
+
 /// Integrates one run from the static equilibrium `eq` over the driving
 /// profile, feeding every step to `observer`.
 pub fn integrate(
@@ -113,60 +186,5 @@ pub fn integrate(
     dt: f64,
     observer: &mut dyn Observer,
 ) -> Result<()> {
-    check_run(road, profile, dt)?;
-    let n = step_count(profile.duration, dt);
-    let wb = model.params.L;
-    let mut y = eq.state();
-    let mut kin = profile.at(0.0);
-    let mut rin = road_input(road, wb, kin.distance, kin.speed);
-    for i in 0..=n {
-        let t = i as f64 * dt;
-        let forces = model.forces(&y, &rin);
-        let gf = model.generalised_forces(&forces, &kin.inertial);
-        let acc = model.accelerations_of(&gf);
-        let weight = if i == 0 || i == n { 0.5 * dt } else { dt };
-        observer.observe(&StepView {
-            index: i,
-            time: t,
-            weight,
-            state: &y,
-            accel: &acc,
-            forces: &forces,
-            kinematics: &kin,
-            road: &rin,
-        });
-        if i == n {
-            break;
-        }
-        let mut k1 = [0.0; N_STATE];
-        k1[..N_DOF].copy_from_slice(&y[N_DOF..]);
-        k1[N_DOF..].copy_from_slice(&acc);
-        let kin_h = profile.at(t + 0.5 * dt);
-        let rin_h = road_input(road, wb, kin_h.distance, kin_h.speed);
-        let kin_e = profile.at(t + dt);
-        let rin_e = road_input(road, wb, kin_e.distance, kin_e.speed);
-        let stage = |base: &State, k: &State, h: f64| -> State {
-            let mut out = *base;
-            for j in 0..N_STATE {
-                out[j] += h * k[j];
-            }
-            out
-        };
-        let k2 = model.derivative(&stage(&y, &k1, 0.5 * dt), &rin_h, &kin_h.inertial);
-        let k3 = model.derivative(&stage(&y, &k2, 0.5 * dt), &rin_h, &kin_h.inertial);
-        let k4 = model.derivative(&stage(&y, &k3, dt), &rin_e, &kin_e.inertial);
-        for j in 0..N_STATE {
-            y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-        }
-        if let Some(dof) = first_non_finite(&y) {
-            return Err(Error::NonFinite {
-                time_s: t + dt,
-                dof,
-                dof_name: crate::model::state_name(dof),
-            });
-        }
-        kin = kin_e;
-        rin = rin_e;
-    }
-    Ok(())
+    integrate_lane(model, eq, road, profile, dt, &mut ScalarObserver(observer))
 }

@@ -8,7 +8,7 @@ use crate::input::truck::TruckSpec;
 use crate::model::{solve_equilibrium, Equilibrium, Model, Params};
 use crate::road::source::RoadSource;
 use crate::road::RoadProfile;
-use crate::sim::{integrate, Observer, Recorder, Statistics, StepView, TimeSeries};
+use crate::sim::{integrate_lane, LaneStats, Recorder, ScalarObserver, Statistics, TimeSeries};
 
 /// The paper's road level `G_d(n0) = 2000e-6 m^3` (Section 2.4).
 pub const PAPER_GD0: f64 = 2000e-6;
@@ -43,8 +43,9 @@ impl Prepared {
 
     /// Runs `profile` on `road` keeping only statistics.
     pub fn run(&self, road: &RoadProfile, profile: &DrivingProfile, dt: f64) -> Result<Statistics> {
-        let mut stats = Statistics::new(self.equilibrium.q, self.seat());
-        integrate(
+        let y0 = self.equilibrium.state();
+        let mut stats = LaneStats::<f64, true>::new(&y0, self.seat(), None);
+        integrate_lane(
             &self.model,
             &self.equilibrium,
             road,
@@ -52,7 +53,7 @@ impl Prepared {
             dt,
             &mut stats,
         )?;
-        Ok(stats)
+        Ok(stats.finish(1).remove(0))
     }
 
     /// Runs `profile` on `road` keeping statistics and time series at about
@@ -65,22 +66,14 @@ impl Prepared {
         output_hz: f64,
     ) -> Result<(Statistics, TimeSeries)> {
         let decimation = ((1.0 / dt) / output_hz).round().max(1.0) as usize;
-        let mut both = Both(
-            Statistics::new(self.equilibrium.q, self.seat()),
-            Recorder::new(self.equilibrium.q, self.seat(), dt, decimation),
+        let y0 = self.equilibrium.state();
+        let mut recorder = Recorder::new(self.equilibrium.q, self.seat(), dt, decimation);
+        let mut both = (
+            LaneStats::<f64, true>::new(&y0, self.seat(), None),
+            ScalarObserver(&mut recorder),
         );
-        integrate(&self.model, &self.equilibrium, road, profile, dt, &mut both)?;
-        Ok((both.0, both.1.series))
-    }
-}
-
-/// Two observers fed the same steps.
-pub(crate) struct Both<A, B>(pub(crate) A, pub(crate) B);
-
-impl<A: Observer, B: Observer> Observer for Both<A, B> {
-    fn observe(&mut self, s: &StepView) {
-        self.0.observe(s);
-        self.1.observe(s);
+        integrate_lane(&self.model, &self.equilibrium, road, profile, dt, &mut both)?;
+        Ok((both.0.finish(1).remove(0), recorder.series))
     }
 }
 

@@ -1,8 +1,14 @@
 //! Running statistics of a run, accumulated step by step without storing
 //! signals: the objectives of MODEL.md Section 8 and the summary's figures.
+//! One accumulator, [`LaneStats`], generic over the lane type: one run
+//! (`f64`, every figure) or the optimisation's lanes (the figures of the
+//! objectives only), with the streaming ISO 2631-1 seat filter
+//! [`SeatWeighting`].
 
-use super::{Observer, StepView};
-use crate::model::N_DOF;
+use super::rk4::{LaneObserver, LaneStep};
+use crate::comfort::WeightingFilter;
+use crate::lanes::{Lanes, MAX_LANES};
+use crate::model::{N_DOF, N_STATE};
 
 /// Integrals and extremes over one run (trapezoid rule in time).
 #[derive(Clone, Debug, PartialEq)]
@@ -17,9 +23,8 @@ pub struct Statistics {
     pub int_cabin_acc2: f64,
     /// Integral of the squared vertical acceleration at the seat point.
     pub int_seat_acc2: f64,
-    /// ISO 2631-1 filter applied on the fly to the seat acceleration, if any.
-    pub seat_filter: Option<crate::comfort::WeightingFilter>,
-    /// Integral of the squared weighted seat acceleration (with `seat_filter`).
+    /// Integral of the squared ISO 2631-1 weighted seat acceleration, when
+    /// the run had a [`SeatWeighting`]; zero otherwise.
     pub int_seat_weighted2: f64,
     /// Integral of `(q_i - q_i,static)^2` for every DOF.
     pub int_dq2: [f64; N_DOF],
@@ -50,7 +55,6 @@ impl Statistics {
             duration: 0.0,
             int_cabin_acc2: 0.0,
             int_seat_acc2: 0.0,
-            seat_filter: None,
             int_seat_weighted2: 0.0,
             int_dq2: [0.0; N_DOF],
             int_p2: [0.0; 4],
@@ -62,13 +66,6 @@ impl Statistics {
             liftoff: [0.0; 6],
             tyre_peak: [0.0; 6],
         }
-    }
-
-    /// Also integrates the seat acceleration weighted on the fly by
-    /// `filter` (ISO 2631-1 Annex A, at the integration rate).
-    pub fn with_seat_filter(mut self, filter: crate::comfort::WeightingFilter) -> Statistics {
-        self.seat_filter = Some(filter);
-        self
     }
 
     /// RMS of `z_ddot_c` (m/s^2).
@@ -92,42 +89,229 @@ impl Statistics {
     }
 }
 
-impl Observer for Statistics {
-    #[inline]
-    fn observe(&mut self, s: &StepView) {
+/// Most sections a [`SeatWeighting`] holds.
+pub const MAX_SECTIONS: usize = 6;
+
+/// An ISO 2631-1 weighting filter ([`WeightingFilter`]) run on the fly on
+/// the seat acceleration at every step (MODEL.md Section 9), lane by lane,
+/// with the arithmetic of [`WeightingFilter::process`]: the gain, then the
+/// biquads in transposed direct form II.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeatWeighting {
+    gain: f64,
+    sections: usize,
+    b: [[f64; 3]; MAX_SECTIONS],
+    a: [[f64; 2]; MAX_SECTIONS],
+}
+
+impl SeatWeighting {
+    /// The coefficients of `filter` (its state is not used: every lane
+    /// starts at rest).
+    ///
+    /// # Panics
+    ///
+    /// If the filter has more than [`MAX_SECTIONS`] sections.
+    pub fn new(filter: &WeightingFilter) -> SeatWeighting {
+        let sec = filter.sections();
+        assert!(sec.len() <= MAX_SECTIONS, "{} filter sections", sec.len());
+        let mut w = SeatWeighting {
+            gain: filter.gain(),
+            sections: sec.len(),
+            b: [[0.0; 3]; MAX_SECTIONS],
+            a: [[0.0; 2]; MAX_SECTIONS],
+        };
+        for (k, s) in sec.iter().enumerate() {
+            w.b[k] = s.b;
+            w.a[k] = s.a;
+        }
+        w
+    }
+}
+
+/// The state of a [`SeatWeighting`] in every lane.
+struct SeatFilterLanes<V> {
+    s1: [V; MAX_SECTIONS],
+    s2: [V; MAX_SECTIONS],
+}
+
+impl<V: Lanes> SeatFilterLanes<V> {
+    /// One output sample per lane, as [`WeightingFilter::process`].
+    #[inline(always)]
+    fn process(&mut self, w: &SeatWeighting, x: V) -> V {
+        let mut y = x * w.gain;
+        for k in 0..w.sections {
+            let (b, a) = (w.b[k], w.a[k]);
+            let out = y * b[0] + self.s1[k];
+            self.s1[k] = y * b[1] - out * a[0] + self.s2[k];
+            self.s2[k] = y * b[2] - out * a[1];
+            y = out;
+        }
+        y
+    }
+}
+
+/// The statistics accumulator of the time loop, one value per lane. With
+/// `FULL`, every figure of [`Statistics`]; without, those the objectives
+/// read (duration, cabin acceleration, chassis roll and pitch, stroke
+/// extremes, weighted seat acceleration), the others keeping the values of
+/// [`Statistics::new`].
+pub struct LaneStats<'w, V, const FULL: bool> {
+    q_static: [V; N_DOF],
+    seat: (f64, f64),
+    weighting: Option<(&'w SeatWeighting, SeatFilterLanes<V>)>,
+    duration: f64,
+    int_cabin_acc2: V,
+    int_seat_acc2: V,
+    int_seat_weighted2: V,
+    int_dq2: [V; N_DOF],
+    int_p2: [V; 4],
+    stroke_min: [V; 4],
+    stroke_max: [V; 4],
+    bottoming: [V; 4],
+    end_stop: [V; 4],
+    strut_force_peak: [V; 4],
+    liftoff: [V; 6],
+    tyre_peak: [V; 6],
+}
+
+impl<'w, V: Lanes, const FULL: bool> LaneStats<'w, V, FULL> {
+    /// Empty statistics about the static positions (the `q` of `y0`) at
+    /// the seat point `seat` (m, cabin frame), weighting the seat
+    /// acceleration with `weighting` if given.
+    #[inline(always)]
+    pub fn new(
+        y0: &[V; N_STATE],
+        seat: (f64, f64),
+        weighting: Option<&'w SeatWeighting>,
+    ) -> LaneStats<'w, V, FULL> {
+        let zero = V::splat(0.0);
+        LaneStats {
+            q_static: std::array::from_fn(|i| y0[i]),
+            seat,
+            weighting: weighting.map(|w| {
+                (
+                    w,
+                    SeatFilterLanes {
+                        s1: [zero; MAX_SECTIONS],
+                        s2: [zero; MAX_SECTIONS],
+                    },
+                )
+            }),
+            duration: 0.0,
+            int_cabin_acc2: zero,
+            int_seat_acc2: zero,
+            int_seat_weighted2: zero,
+            int_dq2: [zero; N_DOF],
+            int_p2: [zero; 4],
+            stroke_min: [V::splat(f64::INFINITY); 4],
+            stroke_max: [V::splat(f64::NEG_INFINITY); 4],
+            bottoming: [zero; 4],
+            end_stop: [zero; 4],
+            strut_force_peak: [V::splat(f64::NEG_INFINITY); 4],
+            liftoff: [zero; 6],
+            tyre_peak: [zero; 6],
+        }
+    }
+
+    /// The first `lanes` lanes as [`Statistics`].
+    pub fn finish(&self, lanes: usize) -> Vec<Statistics> {
+        let store = |v: &V| {
+            let mut out = [0.0; MAX_LANES];
+            v.store(&mut out);
+            out
+        };
+        let many = |v: &[V]| v.iter().map(store).collect::<Vec<_>>();
+        let (q, dq2) = (many(&self.q_static), many(&self.int_dq2));
+        let (acc2, seat2, w2) = (
+            store(&self.int_cabin_acc2),
+            store(&self.int_seat_acc2),
+            store(&self.int_seat_weighted2),
+        );
+        let (p2, smin, smax) = (
+            many(&self.int_p2),
+            many(&self.stroke_min),
+            many(&self.stroke_max),
+        );
+        let (bot, stop, peak) = (
+            many(&self.bottoming),
+            many(&self.end_stop),
+            many(&self.strut_force_peak),
+        );
+        let (lift, tpeak) = (many(&self.liftoff), many(&self.tyre_peak));
+        (0..lanes.min(V::N))
+            .map(|l| {
+                let mut s = Statistics::new(std::array::from_fn(|i| q[i][l]), self.seat);
+                s.duration = self.duration;
+                s.int_cabin_acc2 = acc2[l];
+                s.int_seat_weighted2 = w2[l];
+                s.int_dq2[4] = dq2[4][l];
+                s.int_dq2[5] = dq2[5][l];
+                for j in 0..4 {
+                    s.stroke_min[j] = smin[j][l];
+                    s.stroke_max[j] = smax[j][l];
+                }
+                if FULL {
+                    s.int_seat_acc2 = seat2[l];
+                    s.int_dq2 = std::array::from_fn(|i| dq2[i][l]);
+                    for j in 0..4 {
+                        s.int_p2[j] = p2[j][l];
+                        s.bottoming[j] = bot[j][l];
+                        s.end_stop[j] = stop[j][l];
+                        s.strut_force_peak[j] = peak[j][l];
+                    }
+                    for k in 0..6 {
+                        s.liftoff[k] = lift[k][l];
+                        s.tyre_peak[k] = tpeak[k][l];
+                    }
+                }
+                s
+            })
+            .collect()
+    }
+}
+
+impl<V: Lanes, I, const FULL: bool> LaneObserver<V, I> for LaneStats<'_, V, FULL> {
+    #[inline(always)]
+    fn observe(&mut self, s: &LaneStep<'_, V, I>) {
         let w = s.weight;
-        let q = &s.state[..N_DOF];
         let a = s.accel;
         self.duration += w;
-        self.int_cabin_acc2 += w * a[0] * a[0];
-        let seat = a[0] + self.seat.0 * a[2] + self.seat.1 * a[1];
-        self.int_seat_acc2 += w * seat * seat;
-        if let Some(f) = &mut self.seat_filter {
-            let aw = f.process(seat);
-            self.int_seat_weighted2 += w * aw * aw;
+        self.int_cabin_acc2 = self.int_cabin_acc2 + a[0] * w * a[0];
+        // z_ddot_c + x theta_ddot_c + y phi_ddot_c at the seat (MODEL.md
+        // Section 1).
+        let seat = a[0] + a[2] * self.seat.0 + a[1] * self.seat.1;
+        if FULL {
+            self.int_seat_acc2 = self.int_seat_acc2 + seat * w * seat;
+        }
+        if let Some((wt, filter)) = &mut self.weighting {
+            let aw = filter.process(wt, seat);
+            self.int_seat_weighted2 = self.int_seat_weighted2 + aw * w * aw;
         }
         for i in 0..N_DOF {
-            let d = q[i] - self.q_static[i];
-            self.int_dq2[i] += w * d * d;
+            if FULL || i == 4 || i == 5 {
+                let d = s.state[i] - self.q_static[i];
+                self.int_dq2[i] = self.int_dq2[i] + d * w * d;
+            }
         }
         let f = s.forces;
         for j in 0..4 {
-            self.int_p2[j] += w * f.gas_pressure[j] * f.gas_pressure[j];
             self.stroke_min[j] = self.stroke_min[j].min(f.stroke[j]);
             self.stroke_max[j] = self.stroke_max[j].max(f.stroke[j]);
-            if f.bottomed[j] {
-                self.bottoming[j] += w;
-            }
-            if f.on_stop[j] {
-                self.end_stop[j] += w;
-            }
-            self.strut_force_peak[j] = self.strut_force_peak[j].max(f.strut[j]);
         }
-        for k in 0..6 {
-            if f.tyre[k] <= 0.0 {
-                self.liftoff[k] += w;
+        if FULL {
+            let zero = V::splat(0.0);
+            for j in 0..4 {
+                let p = f.gas_pressure[j];
+                self.int_p2[j] = self.int_p2[j] + p * w * p;
+                self.bottoming[j] = self.bottoming[j] + f.bottomed[j] * w;
+                self.end_stop[j] = self.end_stop[j] + f.on_stop[j] * w;
+                self.strut_force_peak[j] = self.strut_force_peak[j].max(f.strut[j]);
             }
-            self.tyre_peak[k] = self.tyre_peak[k].max(f.tyre[k]);
+            for k in 0..6 {
+                let lift = zero.select_lt(f.tyre[k], zero, V::splat(w));
+                self.liftoff[k] = self.liftoff[k] + lift;
+                self.tyre_peak[k] = self.tyre_peak[k].max(f.tyre[k]);
+            }
         }
     }
 }

@@ -1,13 +1,15 @@
-//! The fast path of [`Evaluator::evaluate_batch`]: the designs in groups of
-//! four lanes (the last group padded), the groups spread over the rayon
-//! pool, each group integrated together by
-//! [`crate::sim::batch::integrate_batch`] on road inputs evaluated
+//! The one design evaluation behind [`Evaluator::evaluate`] and
+//! [`Evaluator::evaluate_batch`]: the designs in groups of one lane per
+//! design of the kernel (the last group padded), the groups spread over the
+//! rayon pool, each group integrated together by
+//! [`crate::sim::batch::integrate_batch_with`] on road inputs evaluated
 //! once per load case and shared by every group.
 //!
 //! A group is computed the same way whatever thread runs it and the groups
 //! are independent, so the results do not depend on the thread count. A
-//! design leaves its group's later runs as soon as it is infeasible, with
-//! the penalties and failure texts of [`Evaluator::evaluate`].
+//! design leaves its group's later runs as soon as it is infeasible (bad
+//! design, no static equilibrium, failed run), with a penalty and the
+//! reason.
 
 use super::evaluate::{
     combine, static_excursion, CabinObjective, DesignOutcome, Evaluator, FAILED_RUN_PENALTY,
@@ -62,13 +64,16 @@ fn case_inputs(ev: &Evaluator) -> Vec<Result<CaseInputs>> {
         .collect()
 }
 
-/// See [`Evaluator::evaluate_batch`].
-pub(super) fn evaluate_batch(ev: &Evaluator, xs: &[[f64; 8]]) -> Vec<DesignOutcome> {
+/// See [`Evaluator::evaluate_batch_with`].
+pub(super) fn evaluate_batch(
+    ev: &Evaluator,
+    kernel: Kernel,
+    xs: &[[f64; 8]],
+) -> Vec<DesignOutcome> {
     if xs.is_empty() {
         return vec![];
     }
     let tables = ev.batch_inputs.get_or_init(|| Arc::new(case_inputs(ev)));
-    let kernel = Kernel::detect();
     let groups: Vec<Vec<DesignOutcome>> = xs
         .par_chunks(kernel.lanes())
         .map(|group| evaluate_group(ev, kernel, group, tables))
@@ -83,7 +88,8 @@ struct Lane {
     y0: State,
 }
 
-/// Up to four designs through every case, together.
+/// Up to [`Kernel::lanes`] designs through every case, together: the one
+/// design evaluation, whatever the lane type.
 fn evaluate_group(
     ev: &Evaluator,
     kernel: Kernel,
@@ -182,7 +188,6 @@ fn evaluate_group(
         if trucks[d].is_some() {
             let (mut objectives, strokes, violation) = combine(&stats[d], lo, hi);
             if ev.scenario.cabin_objective == CabinObjective::Weighted {
-                // As `Evaluator::evaluate`.
                 let t: f64 = stats[d].iter().map(|s| s.duration).sum();
                 let int: f64 = stats[d].iter().map(|s| s.int_seat_weighted2).sum();
                 objectives[0] = (int / t).sqrt();

@@ -3,16 +3,15 @@
 //! 20 km/h, 50 s each with start, lane change and brake, on one road
 //! realisation shared by every design; objectives combined over both runs.
 
-use crate::comfort::{Weighting, WeightingFilter};
 use crate::error::{Error, Result};
-use crate::input::design::Design;
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use crate::input::truck::TruckSpec;
+use crate::lanes::Kernel;
 use crate::model::{Model, Params};
 use crate::road::RoadProfile;
-use crate::sim::scenario::{generated_road, road_length_for, Prepared, PAPER_GD0};
-use crate::sim::{integrate, Statistics, DEFAULT_DT};
+use crate::sim::scenario::{generated_road, road_length_for, PAPER_GD0};
+use crate::sim::{Statistics, DEFAULT_DT};
 use serde::{Deserialize, Serialize};
 
 /// One run of the scenario.
@@ -211,83 +210,33 @@ impl Evaluator {
     /// is in the order of `xs` and independent of the thread count.
     ///
     /// The fast path of [`Evaluator::evaluate`]: the designs are integrated
-    /// four at a time in structure-of-arrays form
-    /// ([`crate::sim::batch`]) on road inputs evaluated once per
-    /// load case; the objectives agree with `evaluate` to about 1e-12
-    /// relative, and infeasible designs get the same penalties.
+    /// four or eight at a time in structure-of-arrays form
+    /// ([`crate::sim::batch`], the fastest [`Kernel`] of this CPU) on road
+    /// inputs evaluated once per load case; the outcomes are bitwise those
+    /// of `evaluate`.
     pub fn evaluate_batch(&self, xs: &[[f64; 8]]) -> Vec<DesignOutcome> {
-        super::batch::evaluate_batch(self, xs)
+        self.evaluate_batch_with(Kernel::detect(), xs)
     }
 
-    /// One run of the scalar reference path, with the on-the-fly ISO 2631-1
-    /// filter when the cabin objective is weighted.
-    fn run_case(&self, prepared: &Prepared, profile: &DrivingProfile) -> Result<Statistics> {
-        let dt = self.scenario.dt_s;
-        let mut stats = Statistics::new(prepared.equilibrium.q, prepared.seat());
-        if self.scenario.cabin_objective == CabinObjective::Weighted {
-            let filter = WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?;
-            stats = stats.with_seat_filter(filter);
-        }
-        integrate(
-            &prepared.model,
-            &prepared.equilibrium,
-            &self.road,
-            profile,
-            dt,
-            &mut stats,
-        )?;
-        Ok(stats)
+    /// [`Evaluator::evaluate_batch`] with a chosen lane kernel
+    /// ([`Kernel::Scalar`] is [`Evaluator::evaluate`] design by design);
+    /// every kernel gives bitwise the same outcomes.
+    ///
+    /// # Panics
+    ///
+    /// If the CPU lacks the kernel's instruction set.
+    pub fn evaluate_batch_with(&self, kernel: Kernel, xs: &[[f64; 8]]) -> Vec<DesignOutcome> {
+        super::batch::evaluate_batch(self, kernel, xs)
     }
 
     /// Runs design `x` through every case; never fails: a design that cannot
-    /// be simulated comes back infeasible with a penalty.
+    /// be simulated comes back infeasible with a penalty. The scalar case of
+    /// [`Evaluator::evaluate_batch`]: the same design evaluation with one
+    /// `f64` lane ([`Kernel::Scalar`]).
     pub fn evaluate(&self, x: &[f64; 8]) -> DesignOutcome {
-        let mut out = DesignOutcome {
-            x: *x,
-            objectives: [f64::INFINITY; 3],
-            violation: 0.0,
-            strokes_mm: [f64::NAN; 4],
-            failure: None,
-        };
-        let truck = match Design::from_vector(x).apply(&self.truck, "design") {
-            Ok(t) => t,
-            Err(e) => {
-                out.violation = FAILED_RUN_PENALTY;
-                out.failure = Some(e.to_string());
-                return out;
-            }
-        };
-        let [lo, hi] = self.stroke_band;
-        let mut stats: Vec<Statistics> = vec![];
-        for (case, profile) in self.scenario.cases.iter().zip(&self.profiles) {
-            let model = self.model(&truck, case);
-            let prepared = match Prepared::from_model(model.clone()) {
-                Ok(p) => p,
-                Err(e) => {
-                    out.violation = NO_EQUILIBRIUM_PENALTY + static_excursion(&model, lo, hi);
-                    out.failure = Some(format!("{}: {e}", case.load));
-                    return out;
-                }
-            };
-            match self.run_case(&prepared, profile) {
-                Ok(s) => stats.push(s),
-                Err(e) => {
-                    out.violation = FAILED_RUN_PENALTY;
-                    out.failure = Some(format!("{}: {e}", case.load));
-                    return out;
-                }
-            }
-        }
-        let (mut objectives, strokes, violation) = combine(&stats, lo, hi);
-        if self.scenario.cabin_objective == CabinObjective::Weighted {
-            let t: f64 = stats.iter().map(|s| s.duration).sum();
-            let int: f64 = stats.iter().map(|s| s.int_seat_weighted2).sum();
-            objectives[0] = (int / t).sqrt();
-        }
-        out.objectives = objectives;
-        out.strokes_mm = strokes;
-        out.violation = violation;
-        out
+        super::batch::evaluate_batch(self, Kernel::Scalar, std::slice::from_ref(x))
+            .pop()
+            .expect("one outcome per design")
     }
 }
 

@@ -1,14 +1,22 @@
-//! The optimisation's fast path (`Evaluator::evaluate_batch`: designs
-//! integrated side by side in lanes) against the scalar reference
-//! (`Evaluator::evaluate`, the RK4 of `simulation::integrate`): objectives,
-//! strokes and violation to 1e-9 relative, the same penalties and failure
-//! texts for infeasible designs, and bitwise the same results on one and
-//! two threads.
+//! The one generic kernel run with every lane type against itself: one
+//! `f64` lane (`Kernel::Scalar`, what `Evaluator::evaluate`,
+//! `Model::accelerations` and `Prepared::run` use), portable four lanes,
+//! AVX2 and AVX-512 where the CPU has them. Right-hand sides and design
+//! outcomes (objectives, strokes, violation, penalties and failure texts)
+//! agree bit for bit, on one thread and on two.
 
 use haulride::input::design::Design;
+use haulride::input::load::LoadCase;
 use haulride::input::truck::TruckSpec;
+use haulride::lanes::{Kernel, MAX_LANES};
+use haulride::model::batch::{pack_states, BatchModel};
+use haulride::model::{Inertial, Model, Params, RoadInput, State, N_DOF, N_STATE};
 use haulride::suspension::{DesignOutcome, Evaluator, TuningScenario};
 use haulride_optim::rng::Rng;
+
+fn kernels() -> Vec<Kernel> {
+    Kernel::ALL.into_iter().filter(|k| k.available()).collect()
+}
 
 fn evaluator() -> (TruckSpec, Evaluator) {
     let truck = TruckSpec::cat775();
@@ -44,7 +52,7 @@ fn designs(truck: &TruckSpec, ev: &Evaluator) -> Vec<[f64; 8]> {
 }
 
 fn close(a: f64, b: f64) -> bool {
-    a == b || (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-9 * a.abs().max(b.abs())
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
 }
 
 fn check(scalar: &DesignOutcome, batch: &DesignOutcome) {
@@ -87,6 +95,104 @@ fn bits(outcomes: &[DesignOutcome]) -> Vec<u64> {
                 .collect::<Vec<_>>()
         })
         .collect()
+}
+
+#[test]
+fn every_kernel_gives_the_same_right_hand_side() {
+    let truck = TruckSpec::cat775();
+    let mut models = vec![];
+    for l in 0..MAX_LANES {
+        let mut t = truck.clone();
+        t.strut.front.P_g0_kpa = 1200.0 + 250.0 * l as f64;
+        t.strut.rear.D_dv_mm = 3.0 + 0.7 * l as f64;
+        models.push(Model::new(&Params::new(&t, LoadCase::Loaded)).with_bump_stops_at(0.25));
+    }
+    let refs: Vec<&Model> = models.iter().collect();
+    let batch = BatchModel::new(&refs);
+    let road = RoadInput {
+        q: [0.01, -0.02, 0.005, 0.03],
+        q_dot: [0.1, -0.3, 0.2, 0.05],
+    };
+    let a = Inertial {
+        a_x: 1.2,
+        a_y: -0.7,
+    };
+    // States reaching every branch: bottomed gas, both stops, lift-off.
+    let mut ys: Vec<State> = vec![[0.0; N_STATE]; MAX_LANES];
+    for (l, y) in ys.iter_mut().enumerate() {
+        for i in 0..N_STATE {
+            y[i] = 0.05 * ((i * 7 + l * 3) as f64).sin();
+        }
+        y[6] = [0.1, 0.3, -0.05, 0.2, 0.0, 0.26, 0.15, -0.1][l];
+        y[8] = [0.1, 0.25, -0.02, 0.18, 0.3, 0.0, 0.12, 0.2][l];
+    }
+    let (mut bottomed, mut on_stop, mut lift) = (false, false, false);
+    for l in 0..MAX_LANES {
+        let f = models[l].forces(&ys[l], &road);
+        bottomed |= f.bottomed.iter().any(|&b| b);
+        on_stop |= f.on_stop.iter().any(|&b| b);
+        lift |= f.tyre.contains(&0.0);
+    }
+    assert!(bottomed && on_stop && lift, "the states miss a branch");
+    let y_refs: Vec<&State> = ys.iter().collect();
+    // Each lane moved down to lane 0, so that every kernel computes every
+    // lane, the one-lane kernel included.
+    let mut first: Option<Vec<[f64; N_DOF]>> = None;
+    for kernel in kernels() {
+        let mut got = vec![];
+        let mut l = 0;
+        while l < MAX_LANES {
+            let shifted = batch.shifted(l);
+            let packed = pack_states(&y_refs[l..]);
+            let mut acc = [[0.0; MAX_LANES]; N_DOF];
+            let mut stroke = [[0.0; MAX_LANES]; 4];
+            shifted.accelerations_packed(kernel, &packed, &road, &a, &mut acc, &mut stroke);
+            for k in 0..kernel.lanes() {
+                got.push(std::array::from_fn(|i| acc[i][k]));
+                let f = models[l + k].forces(&ys[l + k], &road);
+                for j in 0..4 {
+                    assert_eq!(stroke[j][k].to_bits(), f.stroke[j].to_bits());
+                }
+            }
+            l += kernel.lanes();
+        }
+        match &first {
+            None => first = Some(got),
+            Some(f0) => {
+                for (l, (g, w)) in got.iter().zip(f0).enumerate() {
+                    for i in 0..N_DOF {
+                        assert_eq!(
+                            g[i].to_bits(),
+                            w[i].to_bits(),
+                            "{kernel:?} lane {l} dof {i}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // `Model::accelerations` is the one-lane kernel.
+    let f0 = first.expect("the scalar kernel runs everywhere");
+    for l in 0..MAX_LANES {
+        let want = models[l].accelerations(&ys[l], &road, &a);
+        for i in 0..N_DOF {
+            assert_eq!(want[i].to_bits(), f0[l][i].to_bits(), "lane {l} dof {i}");
+        }
+    }
+}
+
+#[test]
+fn every_kernel_gives_the_same_outcomes() {
+    let (truck, ev) = evaluator();
+    let xs = designs(&truck, &ev);
+    let one_lane = ev.evaluate_batch_with(Kernel::Scalar, &xs);
+    for kernel in kernels() {
+        let outs = ev.evaluate_batch_with(kernel, &xs);
+        assert_eq!(bits(&outs), bits(&one_lane), "{kernel:?}");
+        for (a, b) in outs.iter().zip(&one_lane) {
+            assert_eq!(a.failure, b.failure, "{kernel:?}");
+        }
+    }
 }
 
 #[test]
