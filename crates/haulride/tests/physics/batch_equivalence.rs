@@ -98,6 +98,7 @@ fn bits(outcomes: &[DesignOutcome]) -> Vec<u64> {
 }
 
 #[test]
+#[allow(clippy::needless_range_loop)] // state, DOF and strut indices
 fn every_kernel_gives_the_same_right_hand_side() {
     let truck = TruckSpec::cat775();
     let mut models = vec![];
