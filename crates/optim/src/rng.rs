@@ -113,4 +113,42 @@ mod tests {
             assert!(r.below(3) < 3);
         }
     }
+
+    /// Known-answer test against an independent implementation, the
+    /// `rand_xoshiro` crate: its `Xoshiro256PlusPlus::seed_from_u64` also
+    /// expands the seed through SplitMix64, so both the seeding and the
+    /// stream must agree bit for bit, for seeds at the edges and in between.
+    #[test]
+    fn matches_rand_xoshiro_including_the_splitmix_seeding() {
+        use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+        use rand_xoshiro::Xoshiro256PlusPlus;
+        for seed in [0, 1, 2, 7, 42, 2026, 0x9E37_79B9_7F4A_7C15, u64::MAX] {
+            let mut ours = Rng::new(seed);
+            let mut theirs = Xoshiro256PlusPlus::seed_from_u64(seed);
+            for i in 0..5000 {
+                assert_eq!(ours.next_u64(), theirs.next_u64(), "seed {seed}, draw {i}");
+            }
+        }
+    }
+
+    /// The same from an explicit four-word state (`from_seed` takes the
+    /// words little-endian), which checks the generator step on its own.
+    #[test]
+    fn step_matches_rand_xoshiro_from_the_same_state() {
+        use rand_xoshiro::rand_core::{RngCore, SeedableRng};
+        use rand_xoshiro::Xoshiro256PlusPlus;
+        let s = [1, 2, 3, 4];
+        let mut ours = Rng { s };
+        let mut bytes = [0u8; 32];
+        for (chunk, w) in bytes.chunks_exact_mut(8).zip(s) {
+            chunk.copy_from_slice(&w.to_le_bytes());
+        }
+        let mut theirs = Xoshiro256PlusPlus::from_seed(bytes);
+        // First output of xoshiro256++ from state {1, 2, 3, 4}:
+        // rotl(1 + 4, 23) + 1 = 5 * 2^23 + 1.
+        assert_eq!(ours.clone().next_u64(), 41_943_041);
+        for i in 0..5000 {
+            assert_eq!(ours.next_u64(), theirs.next_u64(), "draw {i}");
+        }
+    }
 }
