@@ -1,7 +1,7 @@
 //! Options shared by several subcommands.
 
+use crate::error::{CliError, Result};
 use haulride::comfort::{ExposureSettings, Weighting};
-use haulride::error::{Error, Result};
 use haulride::input::design::Design;
 use haulride::input::truck::TruckSpec;
 use std::path::PathBuf;
@@ -20,7 +20,7 @@ pub struct TruckArgs {
 
 impl TruckArgs {
     /// The truck with the design applied.
-    pub fn load(&self) -> Result<TruckSpec> {
+    pub fn load(&self) -> haulride::error::Result<TruckSpec> {
         let truck = match &self.truck {
             Some(p) => TruckSpec::from_file(p)?,
             None => TruckSpec::cat775(),
@@ -41,22 +41,23 @@ impl TruckArgs {
 }
 
 /// Checks a positive finite command-line number.
-pub fn positive(key: &str, v: f64, max: f64, unit: &str) -> Result<f64> {
+pub fn positive(flag: &'static str, v: f64, max: f64, unit: &str) -> Result<f64> {
     if v.is_finite() && v > 0.0 && v <= max {
         Ok(v)
     } else {
-        Err(Error::invalid(
-            "command line",
-            key,
+        Err(CliError::usage(
+            flag,
             v,
             format!("must be greater than 0 and at most {max} {unit}"),
         ))
     }
 }
 
-/// Prints pretty JSON on stdout.
-pub fn print_json<T: serde::Serialize>(v: &T) -> Result<()> {
-    let s = serde_json::to_string_pretty(v).map_err(|e| Error::Scenario(e.to_string()))?;
+/// Prints pretty JSON on stdout (the error type is the caller's).
+pub fn print_json<T: serde::Serialize, E: From<serde_json::Error>>(
+    v: &T,
+) -> std::result::Result<(), E> {
+    let s = serde_json::to_string_pretty(v)?;
     println!("{s}");
     Ok(())
 }
@@ -65,8 +66,9 @@ pub fn print_json<T: serde::Serialize>(v: &T) -> Result<()> {
 #[derive(clap::Args, Clone, Debug)]
 pub struct RoadArgs {
     /// ISO 8608 road class A-H (geometric-mean G_d(n0) of the class).
-    #[arg(long, value_name = "A-H", conflicts_with_all = ["gd0", "road_file"])]
-    pub road_class: Option<String>,
+    #[arg(long, value_name = "A-H", value_parser = crate::options::road_class,
+          conflicts_with_all = ["gd0", "road_file"])]
+    pub road_class: Option<haulride::road::Iso8608Class>,
     /// Road level G_d(n0) (m^3) at n0 = 0.1 cycles/m; default 2000e-6 (the paper's).
     #[arg(long, value_name = "M3", conflicts_with = "road_file")]
     pub gd0: Option<f64>,
@@ -82,15 +84,11 @@ impl RoadArgs {
     /// The road source these options describe.
     pub fn source(&self) -> Result<haulride::road::source::RoadSource> {
         use haulride::road::source::RoadSource;
-        use haulride::road::Iso8608Class;
         if let Some(p) = &self.road_file {
             return Ok(RoadSource::File(p.clone()));
         }
         let gd0 = match (&self.road_class, self.gd0) {
-            (Some(c), _) => c
-                .parse::<Iso8608Class>()
-                .map_err(|e| Error::invalid("command line", "--road-class", c, e.to_string()))?
-                .gd0_m3(),
+            (Some(c), _) => c.gd0_m3(),
             (None, Some(g)) => positive("--gd0", g, 1.0, "m^3")?,
             (None, None) => haulride::sim::scenario::PAPER_GD0,
         };
@@ -133,17 +131,12 @@ impl WbvArgs {
 pub fn set_threads(threads: Option<usize>) -> Result<()> {
     if let Some(n) = threads {
         if n == 0 || n > 1024 {
-            return Err(Error::invalid(
-                "command line",
-                "--threads",
-                n,
-                "must be from 1 to 1024",
-            ));
+            return Err(CliError::usage("--threads", n, "must be from 1 to 1024"));
         }
         rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build_global()
-            .map_err(|e| Error::Scenario(e.to_string()))?;
+            .map_err(CliError::Threads)?;
     }
     Ok(())
 }

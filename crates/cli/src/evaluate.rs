@@ -1,11 +1,10 @@
 //! `haulride evaluate`: one design through the optimisation scenario.
 
 use crate::common::{print_json, TruckArgs};
-use haulride::error::Result;
+use crate::error::Result;
+use crate::options::CabinChoice;
 use haulride::input::design::{Design, DESIGN_KEYS};
-use haulride::suspension::{
-    CabinObjective, Evaluator, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES,
-};
+use haulride::suspension::{Evaluator, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES};
 use serde_json::{json, Map, Value};
 
 /// Options of `evaluate`.
@@ -17,8 +16,8 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     road_seed: u64,
     /// Objective 1: `unweighted` (the paper's) or `weighted` (ISO 2631-1 Wk at the seat).
-    #[arg(long, default_value = "unweighted")]
-    cabin_objective: String,
+    #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
+    cabin_objective: CabinChoice,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -29,7 +28,7 @@ pub fn run(a: Args) -> Result<()> {
     let truck = a.truck.load()?;
     let scenario = TuningScenario {
         road_seed: a.road_seed,
-        cabin_objective: CabinObjective::parse(&a.cabin_objective)?,
+        cabin_objective: a.cabin_objective.into(),
         ..TuningScenario::default()
     };
     let evaluator = Evaluator::new(&truck, &scenario)?;

@@ -1,14 +1,17 @@
 //! The `haulride` command line: a thin layer over the library. Each
 //! subcommand lives in its own file and only translates options into
 //! library calls and results into text; parsing (clap), progress bars
-//! (indicatif), signal handling (ctrlc, libc) and exit codes live here and
+//! (indicatif), signal handling (ctrlc, libc), flag names and exit codes
+//! (0 success, 1 a failed computation, 2 bad input: [`error`]) live here and
 //! nowhere in the library.
 
 mod bench;
 mod common;
+mod error;
 mod evaluate;
 mod modes;
 mod optimize;
+mod options;
 mod params;
 mod progress;
 mod report;
@@ -76,13 +79,13 @@ fn run() -> i32 {
         Command::Study(a) => study::run(a),
         Command::Report(a) => report::run(a),
         Command::Wbv(a) => wbv::run(a),
-        Command::Bench(a) => bench::run(a),
+        Command::Bench(a) => bench::run(a).map_err(error::CliError::from),
     };
     match result {
-        Ok(()) => 0,
+        Ok(()) => error::EXIT_OK,
         Err(e) => {
             eprintln!("error: {e}");
-            2
+            e.exit_code()
         }
     }
 }

@@ -1,7 +1,7 @@
 //! `haulride modes`: linearised natural frequencies.
 
 use crate::common::{print_json, TruckArgs};
-use haulride::error::Result;
+use crate::error::Result;
 use haulride::input::load::LoadCase;
 use haulride::model::natural_modes;
 use haulride::sim::scenario::Prepared;
@@ -12,8 +12,8 @@ pub struct Args {
     #[command(flatten)]
     truck: TruckArgs,
     /// Load case: empty, loaded or a payload in tonnes.
-    #[arg(long, default_value = "empty")]
-    load: String,
+    #[arg(long, default_value = "empty", value_parser = crate::options::load_case)]
+    load: LoadCase,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -21,7 +21,7 @@ pub struct Args {
 
 pub fn run(a: Args) -> Result<()> {
     let truck = a.truck.load()?;
-    let load = LoadCase::parse(&a.load)?;
+    let load = a.load;
     let prepared = Prepared::new(&truck, load)?;
     let modes = natural_modes(&prepared.model, &prepared.equilibrium);
     if a.json {

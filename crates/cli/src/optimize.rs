@@ -3,7 +3,8 @@
 //! checkpoints, Ctrl-C handling and `--resume`.
 
 use crate::common::{print_json, TruckArgs};
-use haulride::error::{Error, Result};
+use crate::error::{CliError, Result};
+use crate::options::CabinChoice;
 use haulride::suspension::{
     suspension_columns, CabinObjective, SuspensionStudy, TuningScenario, FAILED_OBJECTIVE,
     SUSPENSION_PROBLEM,
@@ -46,8 +47,8 @@ pub struct Args {
     road_seed: u64,
     /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
     /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
-    #[arg(long, default_value = "unweighted")]
-    cabin_objective: String,
+    #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
+    cabin_objective: CabinChoice,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -106,8 +107,7 @@ impl Target {
             )?)));
         }
         by_name(name).map(Target::Test).ok_or_else(|| {
-            Error::invalid(
-                "command line",
+            CliError::usage(
                 "--problem",
                 name,
                 format!(
@@ -125,10 +125,10 @@ impl Target {
             )?)))
         } else {
             by_name(&cp.problem).map(Target::Test).ok_or_else(|| {
-                Error::Scenario(format!(
-                    "unknown problem `{}` in the checkpoint",
-                    cp.problem
-                ))
+                CliError::from(haulride_optim::runner::RunError::Checkpoint {
+                    file: "checkpoint.json".into(),
+                    message: format!("unknown problem `{}`", cp.problem),
+                })
             })
         }
     }
@@ -201,7 +201,7 @@ pub fn run(a: Args) -> Result<()> {
             (Target::from_checkpoint(&cp)?, dir.clone(), Some(cp))
         }
         None => {
-            let cabin = CabinObjective::parse(&a.cabin_objective)?;
+            let cabin = CabinObjective::from(a.cabin_objective);
             (
                 Target::build(&a.problem, &a.truck, a.road_seed, cabin)?,
                 a.out.clone(),

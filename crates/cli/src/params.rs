@@ -1,7 +1,7 @@
 //! `haulride params`: resolved SI parameters and the static equilibrium.
 
 use crate::common::{print_json, TruckArgs};
-use haulride::error::Result;
+use crate::error::Result;
 use haulride::input::load::LoadCase;
 use haulride::model::{Params, DOF_NAMES, STRUT_NAMES, TYRE_NAMES};
 use haulride::sim::scenario::Prepared;
@@ -14,8 +14,8 @@ pub struct Args {
     #[command(flatten)]
     truck: TruckArgs,
     /// Load case: empty, loaded or a payload in tonnes.
-    #[arg(long, default_value = "empty")]
-    load: String,
+    #[arg(long, default_value = "empty", value_parser = crate::options::load_case)]
+    load: LoadCase,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -53,7 +53,7 @@ struct Report<'a> {
 
 pub fn run(a: Args) -> Result<()> {
     let truck = a.truck.load()?;
-    let load = LoadCase::parse(&a.load)?;
+    let load = a.load;
     let p = Params::new(&truck, load);
     let prepared = Prepared::new(&truck, load)?;
     let eq = &prepared.equilibrium;

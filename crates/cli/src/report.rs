@@ -1,7 +1,7 @@
 //! `haulride report --from DIR`: rebuilds a study's figures and report.html
 //! from its saved results, without recomputing anything.
 
-use haulride::error::Result;
+use crate::error::Result;
 use haulride::paper::{build_report, StudyData};
 use std::path::PathBuf;
 

@@ -1,7 +1,8 @@
 //! `haulride road`: generate an ISO 8608 profile or analyse one.
 
 use crate::common::{positive, print_json, RoadArgs};
-use haulride::error::{Error, Result};
+use crate::error::{CliError, Result};
+use haulride::error::Error;
 use haulride::input::truck::TruckSpec;
 use haulride::road::source::{analyse, RoadSource};
 use haulride::road::write_csv;
@@ -49,16 +50,14 @@ pub fn run(a: Args) -> Result<()> {
         RoadSource::File(p) => (p.display().to_string(), None),
         RoadSource::Generated { gd0_m3, .. } => {
             if a.out.as_os_str().is_empty() {
-                return Err(Error::invalid(
-                    "command line",
-                    "--out",
-                    "",
-                    "must name a file",
-                ));
+                return Err(CliError::usage("--out", "\"\"", "must name a file"));
             }
             let tmp = a.out.with_extension("csv.tmp");
             write_csv(&profile, &tmp)?;
-            std::fs::rename(&tmp, &a.out).map_err(|e| Error::io(&a.out, e))?;
+            std::fs::rename(&tmp, &a.out).map_err(|e| Error::Write {
+                path: a.out.clone(),
+                source: e,
+            })?;
             (a.out.display().to_string(), Some(*gd0_m3))
         }
     };

@@ -1,8 +1,9 @@
 //! `haulride simulate`: one run, summary table or JSON, optional CSV/JSON files.
 
 use crate::common::{positive, print_json, RoadArgs, TruckArgs, WbvArgs};
+use crate::error::Result;
 use haulride::comfort::ComfortError;
-use haulride::error::{Error, Result};
+use haulride::error::Error;
 use haulride::input::load::LoadCase;
 use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use haulride::sim::scenario::{road_length_for, Prepared};
@@ -16,8 +17,8 @@ pub struct Args {
     #[command(flatten)]
     truck: TruckArgs,
     /// Load case: empty, loaded (rated payload) or a payload in tonnes.
-    #[arg(long, default_value = "empty")]
-    load: String,
+    #[arg(long, default_value = "empty", value_parser = crate::options::load_case)]
+    load: LoadCase,
     /// Cruise speed (km/h).
     #[arg(long, default_value_t = 30.0)]
     speed_kmh: f64,
@@ -27,8 +28,8 @@ pub struct Args {
     #[command(flatten)]
     road: RoadArgs,
     /// none, standard (start, lane change, brake) or a list: start,brake,lane-change.
-    #[arg(long, default_value = "none")]
-    manoeuvres: String,
+    #[arg(long, default_value = "none", value_parser = crate::options::manoeuvres)]
+    manoeuvres: Manoeuvres,
     /// Integration step (s).
     #[arg(long, default_value_t = 1e-3)]
     dt: f64,
@@ -78,7 +79,7 @@ struct Report<'a> {
 
 pub fn run(a: Args) -> Result<()> {
     let truck = a.truck.load()?;
-    let load = LoadCase::parse(&a.load)?;
+    let load = a.load;
     let speed = positive("--speed-kmh", a.speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("--duration-s", a.duration_s, 1e5, "s")?;
     let dt = positive("--dt", a.dt, 0.01, "s")?;
@@ -94,7 +95,7 @@ pub fn run(a: Args) -> Result<()> {
         Point::Seat => MeasurementPoint::Seat,
         Point::Cg => MeasurementPoint::Cg,
     };
-    let manoeuvres = Manoeuvres::parse(&a.manoeuvres)?;
+    let manoeuvres = a.manoeuvres;
     let profile = DrivingProfile::new(speed, duration, manoeuvres)?;
     let source = a.road.source()?;
     let road = source.profile(&truck, road_length_for(profile.total_distance()))?;
@@ -111,7 +112,7 @@ pub fn run(a: Args) -> Result<()> {
             Err(Error::Comfort(e @ ComfortError::SignalTooShort { .. })) => {
                 (None, Some(e.to_string()))
             }
-            Err(e) => return Err(e),
+            Err(e) => return Err(e.into()),
         };
     let report = Report {
         haulride_version: env!("CARGO_PKG_VERSION"),
@@ -131,7 +132,7 @@ pub fn run(a: Args) -> Result<()> {
         haulride_io::write_json(dir.join("summary.json"), &report)?;
     }
     if a.json {
-        print_json(&report)?;
+        print_json::<_, crate::error::CliError>(&report)?;
     } else {
         println!(
             "haulride simulate: {} ({}), {}, {:.1} km/h, {} s, manoeuvres {}",

@@ -2,7 +2,7 @@
 //! optimisation, R against O, figures, report.html).
 
 use crate::common::TruckArgs;
-use haulride::error::Result;
+use crate::error::Result;
 use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
 use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};

@@ -1,7 +1,7 @@
 //! `haulride validate`: the paper's Table 3 side by side with ours.
 
 use crate::common::{print_json, TruckArgs};
-use haulride::error::{Error, Result};
+use crate::error::{CliError, Result};
 use haulride::paper::validation::{validate, ValidationCase, ValidationScenario};
 use serde::Serialize;
 
@@ -33,8 +33,7 @@ struct Report {
 
 pub fn run(a: Args) -> Result<()> {
     if a.seeds == 0 || a.seeds > 1000 {
-        return Err(Error::invalid(
-            "command line",
+        return Err(CliError::usage(
             "--seeds",
             a.seeds,
             "must be from 1 to 1000",
@@ -48,7 +47,7 @@ pub fn run(a: Args) -> Result<()> {
         seeds
             .par_iter()
             .map(|&s| validate(&truck, s, &sc))
-            .collect::<Result<_>>()?
+            .collect::<haulride::error::Result<_>>()?
     };
     let n = runs.len() as f64;
     let mut cases = runs[0].clone();

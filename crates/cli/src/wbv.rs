@@ -1,8 +1,8 @@
 //! `haulride wbv`: ISO 2631-1 evaluation of a measured acceleration log.
 
 use crate::common::{positive, print_json, WbvArgs};
+use crate::error::{CliError, Result};
 use haulride::comfort::{evaluate, read_log, ComfortError, TimeBase, WbvSummary, Weighting};
-use haulride::error::{Error, Result};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -73,12 +73,13 @@ pub fn run(a: Args) -> Result<()> {
         ComfortError::LogNoColumn { ref column, .. }
             if a.time_column.is_none() && time_column == Some(column.as_str()) =>
         {
-            Error::Scenario(format!(
-                "{e}; name the time column with --time-column NAME, or give the sampling rate \
-                 with --fs HZ"
-            ))
+            CliError::hinted(
+                e,
+                "name the time column with --time-column NAME, or give the sampling rate with \
+                 --fs HZ",
+            )
         }
-        e => Error::Comfort(e),
+        e => CliError::from(e),
     })?;
     let summary = evaluate(&signal, fs, weighting, &exposure)?;
     let input = a.input.display().to_string();

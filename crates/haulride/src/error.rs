@@ -40,8 +40,14 @@ pub enum Error {
     /// No static equilibrium exists for this truck and load (MODEL.md Section 6).
     #[error("no static equilibrium: {0}")]
     Equilibrium(String),
-    /// The integration produced a non-finite state (MODEL.md Section 11).
-    #[error("the simulation became non-finite at t = {time_s:.4} s in DOF {dof} ({dof_name}); try a smaller --dt or check the truck file")]
+    /// The integration produced a non-finite state (MODEL.md Section 11):
+    /// the time step is too long for the model's fastest motion, or the
+    /// truck's parameters drive it unstable.
+    #[error(
+        "the simulation became non-finite at t = {time_s:.4} s in DOF {dof} ({dof_name}): the \
+         integration time step dt is too long for the fastest motion of the model, or a truck \
+         parameter drives it unstable"
+    )]
     NonFinite {
         /// Simulated time of the failure.
         time_s: f64,
@@ -53,6 +59,26 @@ pub enum Error {
     /// A scenario that cannot be run as asked (road too short, duration too short, ...).
     #[error("{0}")]
     Scenario(String),
+    /// A delimited table (CSV) of user data or saved results is malformed;
+    /// names the file, line and column.
+    #[error(transparent)]
+    Table(#[from] crate::input::table::TableError),
+    /// A directory that should hold a study's saved results does not.
+    #[error("{} holds no study results ({missing} is missing)", dir.display())]
+    NoStudy {
+        /// The directory.
+        dir: PathBuf,
+        /// The file that is not there.
+        missing: String,
+    },
+    /// Writing an output file failed.
+    #[error("{}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The operating-system error.
+        source: std::io::Error,
+    },
     /// A road input or generation problem (ISO 8608 module).
     #[error("{0}")]
     Road(#[from] crate::road::RoadError),
@@ -85,11 +111,24 @@ pub enum Error {
 
 impl From<haulride_io::FileError> for Error {
     fn from(e: haulride_io::FileError) -> Self {
-        Error::Io {
+        Error::Write {
             path: e.path,
             source: e.source,
         }
     }
+}
+
+/// Whose side a failure is on: the input given, or the computation run on
+/// a valid input. A command line maps these to exit codes, bindings to
+/// exception classes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// The input is at fault: a value out of range, a file that cannot be
+    /// read or parsed, a scenario that does not fit together.
+    Input,
+    /// The input was valid but the computation failed: no equilibrium, a
+    /// non-finite state, an output that could not be written or drawn.
+    Computation,
 }
 
 impl Error {
@@ -105,6 +144,40 @@ impl Error {
             key: key.into(),
             value: value.to_string(),
             allowed: allowed.into(),
+        }
+    }
+
+    /// Whether the input or the computation is at fault.
+    pub fn kind(&self) -> ErrorKind {
+        use haulride_optim::runner::RunError;
+        use haulride_optim::OptimError;
+        use ErrorKind::{Computation, Input};
+        let optim = |e: &OptimError| match e {
+            OptimError::InvalidConfig { .. } | OptimError::StateMismatch { .. } => Input,
+            _ => Computation,
+        };
+        match self {
+            Error::InvalidValue { .. }
+            | Error::Parse { .. }
+            | Error::Io { .. }
+            | Error::Scenario(_)
+            | Error::Road(_)
+            | Error::Table(_)
+            | Error::NoStudy { .. } => Input,
+            Error::Comfort(e) => match e {
+                crate::comfort::ComfortError::NonFiniteSample { .. } => Computation,
+                _ => Input,
+            },
+            Error::WholeBody { source, .. } => source.kind(),
+            Error::Optim(e) => optim(e),
+            Error::Run(RunError::Optim(e)) => optim(e),
+            Error::Run(RunError::Setting { .. } | RunError::Checkpoint { .. }) => Input,
+            Error::Run(_) => Computation,
+            Error::Equilibrium(_)
+            | Error::NonFinite { .. }
+            | Error::Write { .. }
+            | Error::Plot(_)
+            | Error::Json(_) => Computation,
         }
     }
 

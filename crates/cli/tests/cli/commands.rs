@@ -202,3 +202,40 @@ fn modes_lists_ten_frequencies() {
     assert!(f[0] > 0.3 && f[0] < 3.0, "{f:?}");
     assert!(f[9] > 4.0 && f[9] < 30.0, "{f:?}");
 }
+
+#[test]
+fn exit_code_2_for_bad_input_and_1_for_a_failed_computation() {
+    // Bad input: a usage error, an invalid value and an unparsable file.
+    let dir = temp_dir("exit-codes");
+    let road = dir.join("road.csv");
+    std::fs::write(&road, "distance_m;left_m;right_m\n0;0;0\n1;x;0\n").unwrap();
+    for args in [
+        vec!["simulate", "--no-such-flag"],
+        vec!["simulate", "--load", "heavy"],
+        vec!["simulate", "--road-file", road.to_str().unwrap()],
+    ] {
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+    }
+    let (_, _, err) = haulride(&["simulate", "--road-file", road.to_str().unwrap()]);
+    assert!(err.contains("line 3") && err.contains("column 2"), "{err}");
+    // A valid truck whose struts cannot carry the load: no static
+    // equilibrium, a failed computation.
+    let truck = dir.join("weak.toml");
+    let preset = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../presets/cat775.toml"
+    ))
+    .unwrap();
+    let t = truck.to_str().unwrap();
+    std::fs::write(&truck, &preset).unwrap();
+    let (code, _, err) = haulride(&["params", "--truck", t, "--load", "loaded"]);
+    assert_eq!(code, 0, "the preset copy works: {err}");
+    let weak = preset.replacen("P_g0_kpa = 2600.0", "P_g0_kpa = 100.0", 1);
+    assert_ne!(weak, preset);
+    std::fs::write(&truck, &weak).unwrap();
+    let (code, _, err) = haulride(&["params", "--truck", t, "--load", "loaded"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.starts_with("error: no static equilibrium"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}

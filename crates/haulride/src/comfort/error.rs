@@ -90,9 +90,15 @@ pub enum ComfortError {
         reason: String,
     },
 
+    /// The log file could not be split into fields (a malformed quoted
+    /// field); names the file and line.
+    #[error("log file {0}")]
+    LogTable(crate::input::table::TableError),
+
     /// The log file has no header row.
     #[error(
-        "log file '{path}' has no header row: expected a comma-separated list of column names"
+        "log file '{path}' has no header row: expected a list of column names separated by \
+         commas, semicolons or tabs"
     )]
     LogNoHeader {
         /// File path.
@@ -130,7 +136,9 @@ pub enum ComfortError {
 
     /// A value that is not a finite number.
     #[error(
-        "line {line} of log file '{path}', column '{column}': '{value}' is not a finite number"
+        "line {line} of log file '{path}', column '{column}' (field {field_number}): '{value}' \
+         is not a finite number{}",
+        crate::input::table::decimal_comma_hint(.value)
     )]
     LogNotNumber {
         /// File path.
@@ -139,6 +147,8 @@ pub enum ComfortError {
         line: usize,
         /// Column name.
         column: String,
+        /// One-based field number of the column.
+        field_number: usize,
         /// The text found.
         value: String,
     },
@@ -183,8 +193,7 @@ pub enum ComfortError {
     #[error(
         "line {line} of log file '{path}': the time step {step} s is more than {factor} times \
          the median step {median} s, so samples are missing (a gap); split the log there or \
-         give the sample rate instead of the time column (--fs on the command line, \
-         TimeBase::SampleRate in the library)"
+         give the sampling rate instead of the time column (TimeBase::SampleRate)"
     )]
     LogGap {
         /// File path.
@@ -203,8 +212,7 @@ pub enum ComfortError {
     #[error(
         "line {line} of log file '{path}': the time step {step} s differs from the median step \
          {median} s by more than {tolerance_pct} %, so the sampling is irregular; resample the \
-         log or give the sample rate instead of the time column (--fs on the command line, \
-         TimeBase::SampleRate in the library)"
+         log or give the sampling rate instead of the time column (TimeBase::SampleRate)"
     )]
     LogIrregular {
         /// File path.

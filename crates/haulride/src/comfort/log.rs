@@ -1,14 +1,16 @@
 //! Reader for measured acceleration logs (CSV with a header row).
 //!
-//! Format: comma-separated values, a header row of column names, one
-//! sample per line. Whitespace around names and values is ignored, blank
-//! lines are skipped, and lines starting with `#` (comments, e.g. above the
-//! header) are skipped. Times are in seconds.
+//! Format: delimited values (comma, semicolon or tab, detected from the
+//! header; fields may be quoted, see [`crate::input::table`]), a header row
+//! of column names, one sample per line. Whitespace around names and values
+//! is ignored, blank lines are skipped, and lines starting with `#`
+//! (comments, e.g. above the header) are skipped. Times are in seconds.
 
 use std::fs;
 use std::path::Path;
 
 use super::error::ComfortError;
+use crate::input::table::Table;
 
 /// Fewest samples a log must hold.
 pub const MIN_LOG_SAMPLES: usize = 100;
@@ -59,27 +61,17 @@ pub fn read_log(
         reason: e.to_string(),
     })?;
 
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_start_matches('\u{feff}').trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (_, header) = lines
-        .next()
-        .ok_or_else(|| ComfortError::LogNoHeader { path: name.clone() })?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let table = Table::parse(&text, &name).map_err(ComfortError::LogTable)?;
+    if table.header.is_empty() {
+        return Err(ComfortError::LogNoHeader { path: name.clone() });
+    }
     let find = |wanted: &str| {
-        names
-            .iter()
-            .position(|n| *n == wanted)
+        table
+            .column(wanted)
             .ok_or_else(|| ComfortError::LogNoColumn {
                 path: name.clone(),
                 column: wanted.to_string(),
-                available: names
-                    .iter()
-                    .map(|n| format!("'{n}'"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
+                available: table.names(),
             })
     };
     let value_col = find(column)?;
@@ -88,11 +80,16 @@ pub fn read_log(
         TimeBase::SampleRate(_) => None,
     };
 
-    let mut samples = Vec::new();
-    let mut times = Vec::new();
-    let mut line_numbers = Vec::new();
-    for (line, row) in lines {
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+    let mut samples = Vec::with_capacity(table.rows.len());
+    let mut times = Vec::with_capacity(if time_col.is_some() {
+        table.rows.len()
+    } else {
+        0
+    });
+    let mut line_numbers = Vec::with_capacity(table.rows.len());
+    for row in &table.rows {
+        let line = row.line;
+        let fields = &row.fields;
         let parse = |col: usize, col_name: &str| -> Result<f64, ComfortError> {
             let text = fields
                 .get(col)
@@ -110,6 +107,7 @@ pub fn read_log(
                     path: name.clone(),
                     line,
                     column: col_name.to_string(),
+                    field_number: col + 1,
                     value: text.to_string(),
                 })
         };

@@ -1,7 +1,6 @@
 //! Load cases (MODEL.md Section 5): empty, loaded with the rated payload, or
 //! any payload in tonnes.
 
-use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -17,25 +16,6 @@ pub enum LoadCase {
 }
 
 impl LoadCase {
-    /// Parses `empty`, `loaded` or a payload in tonnes (`32`, `48.5`).
-    pub fn parse(text: &str) -> Result<LoadCase> {
-        match text.trim().to_ascii_lowercase().as_str() {
-            "empty" => Ok(LoadCase::Empty),
-            "loaded" | "full" => Ok(LoadCase::Loaded),
-            other => match other.parse::<f64>() {
-                Ok(t) if t.is_finite() && (0.0..=1000.0).contains(&t) => {
-                    Ok(LoadCase::Payload(t * 1000.0))
-                }
-                _ => Err(Error::invalid(
-                    "command line",
-                    "--load",
-                    text,
-                    "must be `empty`, `loaded` or a payload in tonnes from 0 to 1000",
-                )),
-            },
-        }
-    }
-
     /// Payload mass (kg) for a truck whose rated payload is `rated_kg`.
     pub fn payload_kg(&self, rated_kg: f64) -> f64 {
         match *self {
@@ -109,16 +89,6 @@ pub fn combine(
 mod tests {
     use super::*;
     use crate::input::truck::TruckSpec;
-
-    #[test]
-    fn parse_load_cases() {
-        assert_eq!(LoadCase::parse("empty").unwrap(), LoadCase::Empty);
-        assert_eq!(LoadCase::parse("Loaded").unwrap(), LoadCase::Loaded);
-        assert_eq!(LoadCase::parse("32").unwrap(), LoadCase::Payload(32000.0));
-        let e = LoadCase::parse("heavy").unwrap_err().to_string();
-        assert!(e.contains("--load") && e.contains("heavy"), "{e}");
-        assert!(LoadCase::parse("-3").is_err());
-    }
 
     #[test]
     fn empty_is_the_chassis_and_parallel_axis_by_hand() {

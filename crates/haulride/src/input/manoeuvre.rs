@@ -33,34 +33,6 @@ impl Manoeuvres {
         lane_change: true,
     };
 
-    /// Parses `none`, `standard`, or a comma list of `start`, `brake`,
-    /// `lane-change`.
-    pub fn parse(text: &str) -> Result<Manoeuvres> {
-        let t = text.trim().to_ascii_lowercase();
-        match t.as_str() {
-            "none" => return Ok(Manoeuvres::NONE),
-            "standard" | "all" => return Ok(Manoeuvres::STANDARD),
-            _ => {}
-        }
-        let mut m = Manoeuvres::NONE;
-        for part in t.split(',') {
-            match part.trim() {
-                "start" => m.start = true,
-                "brake" => m.brake = true,
-                "lane-change" | "lane" | "lanechange" => m.lane_change = true,
-                _ => {
-                    return Err(Error::invalid(
-                        "command line",
-                        "--manoeuvres",
-                        text,
-                        "must be `none`, `standard`, or a comma list of start, brake, lane-change",
-                    ))
-                }
-            }
-        }
-        Ok(m)
-    }
-
     /// Short label (`none`, `standard`, `start+brake`).
     pub fn label(&self) -> String {
         if *self == Manoeuvres::NONE {
@@ -138,8 +110,8 @@ impl DrivingProfile {
         let needed = t_accel * (manoeuvres.start as u8 + manoeuvres.brake as u8) as f64;
         if needed > duration {
             return Err(Error::Scenario(format!(
-                "a {duration} s run at {:.1} km/h cannot hold its start and brake ({:.1} s each at 0.2 g); \
-                 use at least {:.1} s or --manoeuvres none",
+                "a {duration} s run at {:.1} km/h cannot hold its start and brake ({:.1} s each at 0.2 g): \
+                 the duration must be at least {:.1} s, or the run must go without them",
                 speed * 3.6,
                 t_accel,
                 needed
@@ -266,10 +238,11 @@ mod tests {
         assert!((p.at(36.0).distance - 200.0).abs() < 1e-9);
         assert!(DrivingProfile::new(30.0 / 3.6, 10.0, Manoeuvres::STANDARD).is_err());
         assert!(DrivingProfile::new(-1.0, 10.0, Manoeuvres::NONE).is_err());
-        assert_eq!(
-            Manoeuvres::parse("start,brake").unwrap().label(),
-            "start+brake"
-        );
-        assert!(Manoeuvres::parse("jump").is_err());
+        let start_brake = Manoeuvres {
+            start: true,
+            brake: true,
+            lane_change: false,
+        };
+        assert_eq!(start_brake.label(), "start+brake");
     }
 }

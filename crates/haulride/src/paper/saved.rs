@@ -1,8 +1,10 @@
 //! Reading a study's saved results back ([`StudyData::load`]): the JSON
-//! files and the optimiser's CSV files.
+//! files and the optimiser's CSV files (read with [`crate::input::table`],
+//! so errors name the file, line and column).
 
 use super::data::{files, ParetoRow, StudyData};
 use crate::error::{Error, Result};
+use crate::input::table::{not_a_number, Table};
 use haulride_optim::runner::HistoryRow;
 use serde::de::DeserializeOwned;
 use std::path::Path;
@@ -16,66 +18,83 @@ pub fn read_json<T: DeserializeOwned>(path: &Path) -> Result<T> {
     })
 }
 
-/// Rows of a CSV file with a header, as numbers by column name.
-fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>)> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let mut lines = text.lines();
-    let header: Vec<String> = lines
-        .next()
-        .unwrap_or("")
-        .split(',')
-        .map(str::to_string)
-        .collect();
-    let mut rows = vec![];
-    for (i, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-        let row = line
-            .split(',')
-            .map(|c| c.trim().parse::<f64>())
-            .collect::<std::result::Result<Vec<f64>, _>>()
-            .map_err(|e| Error::Parse {
-                file: path.display().to_string(),
-                message: format!("line {}: {e}", i + 2),
-            })?;
-        if row.len() != header.len() {
-            return Err(Error::Parse {
-                file: path.display().to_string(),
-                message: format!(
-                    "line {} has {} cells, the header {}",
-                    i + 2,
-                    row.len(),
-                    header.len()
-                ),
-            });
-        }
-        rows.push(row);
-    }
-    Ok((header, rows))
+/// A saved CSV table whose every cell is a number: the header names and
+/// the rows.
+struct NumberTable {
+    table: Table,
+    rows: Vec<Vec<f64>>,
 }
 
-fn column(path: &Path, header: &[String], name: &str) -> Result<usize> {
-    header
-        .iter()
-        .position(|h| h == name)
-        .ok_or_else(|| Error::Parse {
-            file: path.display().to_string(),
-            message: format!("no column `{name}`"),
+/// Rows of a CSV file with a header, as numbers by column name (see
+/// [`crate::input::table`] for the accepted format).
+fn read_csv(path: &Path) -> Result<NumberTable> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let table = Table::parse(&text, &path.display().to_string())?;
+    if table.header.is_empty() {
+        return Err(table
+            .error(1, None, "the file is empty: expected a header row".into())
+            .into());
+    }
+    let mut rows = Vec::with_capacity(table.rows.len());
+    for row in &table.rows {
+        if row.fields.len() != table.header.len() {
+            return Err(table
+                .error(
+                    row.line,
+                    None,
+                    format!(
+                        "the row has {} cells, the header {}",
+                        row.fields.len(),
+                        table.header.len()
+                    ),
+                )
+                .into());
+        }
+        // Saved results may hold `inf` or `NaN` (a failed run), so any
+        // number is accepted here, as written by Rust's float formatting.
+        let values = row
+            .fields
+            .iter()
+            .enumerate()
+            .map(|(c, f)| {
+                f.parse::<f64>()
+                    .map_err(|_| table.error(row.line, Some(c), not_a_number(f)))
+            })
+            .collect::<std::result::Result<Vec<f64>, _>>()?;
+        rows.push(values);
+    }
+    Ok(NumberTable { table, rows })
+}
+
+impl NumberTable {
+    /// Index of the column `name`, or an error at the header line.
+    fn column(&self, name: &str) -> Result<usize> {
+        self.table.column(name).ok_or_else(|| {
+            self.table
+                .error(
+                    self.table.header_line,
+                    None,
+                    format!("no column `{name}`; the columns are {}", self.table.names()),
+                )
+                .into()
         })
+    }
 }
 
 /// `pareto.csv` as rows of parameters and objectives.
 pub fn read_pareto(path: &Path) -> Result<Vec<ParetoRow>> {
     use crate::input::design::DESIGN_KEYS;
     use crate::suspension::OBJECTIVE_NAMES;
-    let (header, rows) = read_csv(path)?;
+    let t = read_csv(path)?;
     let xi = DESIGN_KEYS
         .iter()
-        .map(|k| column(path, &header, k))
+        .map(|k| t.column(k))
         .collect::<Result<Vec<_>>>()?;
     let fi = OBJECTIVE_NAMES
         .iter()
-        .map(|k| column(path, &header, k))
+        .map(|k| t.column(k))
         .collect::<Result<Vec<_>>>()?;
-    Ok(rows
+    Ok(t.rows
         .iter()
         .map(|r| ParetoRow {
             x: std::array::from_fn(|i| r[xi[i]]),
@@ -86,8 +105,8 @@ pub fn read_pareto(path: &Path) -> Result<Vec<ParetoRow>> {
 
 /// `history.csv` as history rows.
 pub fn read_history(path: &Path) -> Result<Vec<HistoryRow>> {
-    let (header, rows) = read_csv(path)?;
-    let c = |n: &str| column(path, &header, n);
+    let t = read_csv(path)?;
+    let c = |n: &str| t.column(n);
     let (g, e, f, s, h, w) = (
         c("generation")?,
         c("evaluations")?,
@@ -96,7 +115,7 @@ pub fn read_history(path: &Path) -> Result<Vec<HistoryRow>> {
         c("hypervolume")?,
         c("wall_s")?,
     );
-    Ok(rows
+    Ok(t.rows
         .iter()
         .map(|r| HistoryRow {
             generation: r[g] as usize,
@@ -114,12 +133,10 @@ impl StudyData {
     pub fn load(dir: &Path) -> Result<StudyData> {
         let meta_path = dir.join(files::META);
         if !meta_path.exists() {
-            return Err(Error::Scenario(format!(
-                "{} holds no study results ({} is missing); run `haulride study --out {}` first",
-                dir.display(),
-                files::META,
-                dir.display()
-            )));
+            return Err(Error::NoStudy {
+                dir: dir.to_path_buf(),
+                missing: files::META.to_string(),
+            });
         }
         let opt = dir.join(files::OPTIMIZE_DIR);
         let kp = opt.join("keypoints.json");

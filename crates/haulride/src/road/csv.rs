@@ -2,10 +2,14 @@
 //!
 //! Format: a header line `distance_m,left_m,right_m`, then one row per sample
 //! with the distance along the road (m) and both track heights (m). Blank
-//! lines and lines starting with `#` are ignored.
+//! lines and lines starting with `#` are ignored; fields may be quoted and
+//! separated by commas, semicolons or tabs (detected from the header), see
+//! [`crate::input::table`].
 
 use std::io::{BufWriter, Write};
 use std::path::Path;
+
+use crate::input::table::{decimal_comma_hint, Delimiter, Table};
 
 use super::{fade_in_factor, Result, RoadError, RoadProfile, MAX_DX_M, MAX_GRID_POINTS};
 
@@ -67,7 +71,8 @@ pub fn read_csv(path: impl AsRef<Path>, options: &CsvImportOptions) -> Result<Ro
 /// Parses a measured profile from CSV `text` (`source` names it in errors)
 /// and resamples it onto the simulator's grid.
 ///
-/// Rules: the header is `distance_m,left_m,right_m`; every row has three
+/// Rules: the header is `distance_m,left_m,right_m` (or the same names
+/// separated by `;` or tabs, possibly quoted); every row has three
 /// finite numbers; distances are `>= 0` and strictly increasing; at least 2
 /// rows. The grid spacing is `min(0.05 m, input spacing)` (for uniform input
 /// the mean spacing, otherwise the median), the grid runs from `S = 0` to the
@@ -84,28 +89,39 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
             allowed: "finite and at least 0 m".into(),
         });
     }
-    let csv_err = |line: usize, message: String| RoadError::Csv {
+    let csv_err = |line: usize, column: Option<usize>, message: String| RoadError::Csv {
         file: source.to_string(),
         line,
+        column,
         message,
     };
-
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim_start_matches('\u{feff}').trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-
-    let (header_line, header) = lines.next().ok_or_else(|| {
-        csv_err(
-            1,
-            format!("the file is empty: expected the header `{CSV_HEADER}`"),
-        )
+    let table = Table::parse(text, source).map_err(|e| RoadError::Csv {
+        file: e.file,
+        line: e.line,
+        column: e.column.map(|c| c.number),
+        message: e.message,
     })?;
-    if !header.split(',').map(str::trim).eq(COLUMNS) {
+    let sep = match table.delimiter {
+        Delimiter::Tab => "\t",
+        Delimiter::Semicolon => ";",
+        Delimiter::Comma => ",",
+    };
+    if table.header.is_empty() {
+        return Err(csv_err(
+            1,
+            None,
+            format!("the file is empty: expected the header `{CSV_HEADER}`"),
+        ));
+    }
+    let header_line = table.header_line;
+    if !table.header.iter().map(String::as_str).eq(COLUMNS) {
         return Err(csv_err(
             header_line,
-            format!("expected the header `{CSV_HEADER}`, found `{header}`"),
+            None,
+            format!(
+                "expected the header `{CSV_HEADER}`, found `{}`",
+                table.header.join(sep)
+            ),
         ));
     }
 
@@ -113,14 +129,17 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
     let mut left: Vec<f64> = Vec::new();
     let mut right: Vec<f64> = Vec::new();
     let mut last_line = header_line;
-    for (line_no, line) in lines {
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+    for row in &table.rows {
+        let line_no = row.line;
+        let fields = &row.fields;
         if fields.len() != 3 {
             return Err(csv_err(
                 line_no,
+                None,
                 format!(
-                    "expected 3 comma-separated values ({CSV_HEADER}), found {} in `{line}`",
-                    fields.len()
+                    "expected 3 values ({CSV_HEADER}), found {} in `{}`",
+                    fields.len(),
+                    fields.join(sep)
                 ),
             ));
         }
@@ -129,12 +148,18 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
             let v: f64 = field.parse().map_err(|_| {
                 csv_err(
                     line_no,
-                    format!("`{field}` in column {column} is not a number"),
+                    Some(c + 1),
+                    format!(
+                        "`{field}` in column {column} (column {}) is not a number{}",
+                        c + 1,
+                        decimal_comma_hint(field)
+                    ),
                 )
             })?;
             if !v.is_finite() {
                 return Err(csv_err(
                     line_no,
+                    Some(c + 1),
                     format!("{column} = {field} is not finite"),
                 ));
             }
@@ -144,6 +169,7 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
         if d < 0.0 {
             return Err(csv_err(
                 line_no,
+                Some(1),
                 format!("distance_m = {d} is negative: distances must be 0 m or more"),
             ));
         }
@@ -151,6 +177,7 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
             if d <= prev {
                 return Err(csv_err(
                     line_no,
+                    Some(1),
                     format!(
                         "distance_m = {d} is not greater than the previous distance {prev} \
                          (line {last_line}): distances must increase strictly"
@@ -166,6 +193,7 @@ pub fn read_csv_str(text: &str, source: &str, options: &CsvImportOptions) -> Res
     if dist.len() < 2 {
         return Err(csv_err(
             last_line,
+            None,
             format!(
                 "the profile has {} data row(s): at least 2 are needed",
                 dist.len()

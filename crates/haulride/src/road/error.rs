@@ -74,13 +74,17 @@ pub enum RoadError {
         length_m: f64,
     },
 
-    /// A malformed CSV profile.
+    /// A malformed CSV profile. The message names the column where the
+    /// problem is in one field.
     #[error("{file}, line {line}: {message}")]
     Csv {
         /// File name (or the source label of an in-memory text).
         file: String,
         /// 1-based line number.
         line: usize,
+        /// 1-based column number, if the problem is in one field
+        /// (1 = `distance_m`, 2 = `left_m`, 3 = `right_m`).
+        column: Option<usize>,
         /// What is wrong with the line, naming the value.
         message: String,
     },

@@ -96,7 +96,7 @@ pub(crate) fn check_run(road: &RoadProfile, profile: &DrivingProfile, dt: f64) -
     if needed > road.length() {
         return Err(Error::Scenario(format!(
             "the run covers {needed:.1} m but the road profile ends at {:.1} m; shorten the run \
-             (--duration-s, --speed-kmh) or give a longer profile (a road is never extrapolated)",
+             (its duration or speed) or give a longer profile (a road is never extrapolated)",
             road.length()
         )));
     }

@@ -40,22 +40,6 @@ pub enum CabinObjective {
     Weighted,
 }
 
-impl CabinObjective {
-    /// Parses `unweighted` or `weighted`.
-    pub fn parse(text: &str) -> Result<CabinObjective> {
-        match text.trim().to_ascii_lowercase().as_str() {
-            "unweighted" => Ok(CabinObjective::Unweighted),
-            "weighted" => Ok(CabinObjective::Weighted),
-            _ => Err(Error::invalid(
-                "command line",
-                "--cabin-objective",
-                text,
-                "must be `unweighted` (the paper's RMS at the cabin CG) or `weighted` (ISO 2631-1 Wk at the seat)",
-            )),
-        }
-    }
-}
-
 /// The optimisation scenario.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TuningScenario {

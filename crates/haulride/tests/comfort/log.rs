@@ -229,3 +229,55 @@ fn a_log_feeds_the_evaluation() {
         s.a_w_mps2
     );
 }
+
+#[test]
+fn semicolon_tab_and_quoted_logs_read_like_the_comma_one() {
+    let dir = temp_dir("delimiters");
+    let text = regular(500, 200.0);
+    let (x, fs) = read_log(write(&dir, "c.csv", &text), "az", time()).unwrap();
+    let variants = [
+        ("s.csv", text.replace(',', ";")),
+        ("t.tsv", text.replace(',', "\t")),
+        (
+            "q.csv",
+            text.replacen(" time_s , az , ax", "\"time_s\",\"az\",\"ax\"", 1),
+        ),
+    ];
+    for (name, t) in variants {
+        let (y, fs2) = read_log(write(&dir, name, &t), "az", time()).unwrap();
+        assert_eq!((y, fs2), (x.clone(), fs), "{name}");
+    }
+    // A quoted column name may hold the delimiter.
+    let mut q = String::from("t;\"a;z\"\n");
+    for i in 0..300 {
+        let _ = writeln!(q, "{};{}", i as f64 / 100.0, i);
+    }
+    let (y, fs) = read_log(
+        write(&dir, "qq.csv", &q),
+        "a;z",
+        TimeBase::Column("t".into()),
+    )
+    .unwrap();
+    assert!(y[299] == 299.0 && (fs - 100.0).abs() < 1e-9, "{fs}");
+}
+
+#[test]
+fn a_decimal_comma_is_named_with_line_and_field() {
+    let dir = temp_dir("decimal_comma");
+    let p = write(&dir, "eu.csv", "t;az\n0;1\n0,01;2\n");
+    let e = read_log(&p, "az", TimeBase::Column("t".into())).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ComfortError::LogNotNumber {
+                line: 3,
+                field_number: 1,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let msg = e.to_string();
+    assert!(msg.contains("eu.csv") && msg.contains("'0,01'"), "{msg}");
+    assert!(msg.contains("decimal point"), "{msg}");
+}

@@ -115,3 +115,48 @@ fn missing_file_is_named() {
     assert!(matches!(err, RoadError::Io { .. }));
     assert!(err.to_string().contains("does-not-exist.csv"), "{err}");
 }
+
+#[test]
+fn quoted_fields_and_semicolon_or_tab_delimiters_are_read() {
+    let comma = read_csv_str(
+        "distance_m,left_m,right_m\n0,0,0\n0.05,0.001,-0.002\n",
+        "c.csv",
+        &CsvImportOptions { fade_in_m: 0.0 },
+    )
+    .unwrap();
+    for (text, name) in [
+        (
+            "\"distance_m\",\"left_m\",\"right_m\"\n\"0\",\"0\",\"0\"\n\"0.05\",\"0.001\",\"-0.002\"\n",
+            "quoted.csv",
+        ),
+        (
+            "distance_m;left_m;right_m\n0;0;0\n0.05;0.001;-0.002\n",
+            "semi.csv",
+        ),
+        ("distance_m\tleft_m\tright_m\n0\t0\t0\n0.05\t0.001\t-0.002\n", "tab.tsv"),
+    ] {
+        let p = read_csv_str(text, name, &CsvImportOptions { fade_in_m: 0.0 }).unwrap();
+        assert_eq!(p.left(), comma.left(), "{name}");
+        assert_eq!(p.right(), comma.right(), "{name}");
+    }
+}
+
+#[test]
+fn errors_name_the_column_and_a_decimal_comma() {
+    let text = "distance_m;left_m;right_m\n0;0;0\n0.05;0,001;0\n";
+    match read_csv_str(text, "semi.csv", &CsvImportOptions::default()) {
+        Err(
+            e @ RoadError::Csv {
+                line: 3,
+                column: Some(2),
+                ..
+            },
+        ) => {
+            let msg = e.to_string();
+            assert!(msg.starts_with("semi.csv, line 3: "), "{msg}");
+            assert!(msg.contains("`0,001` in column left_m (column 2)"), "{msg}");
+            assert!(msg.contains("decimal point"), "{msg}");
+        }
+        other => panic!("expected a CSV error in line 3, column 2, got {other:?}"),
+    }
+}

@@ -1,0 +1,112 @@
+//! Parsing of option values into the library's typed inputs: the load case,
+//! the manoeuvres, the ISO 8608 road class and the cabin objective. The
+//! library takes only these typed values; the words users type live here.
+//! Each parser is a clap value parser, so a bad value is a usage error
+//! naming the flag (exit code 2).
+
+use haulride::input::load::LoadCase;
+use haulride::input::manoeuvre::Manoeuvres;
+use haulride::road::Iso8608Class;
+use haulride::suspension::CabinObjective;
+
+/// `--load`: `empty`, `loaded` (or `full`) or a payload in tonnes from 0 to
+/// 1000 (`32`, `48.5`); case and surrounding whitespace are ignored.
+pub fn load_case(text: &str) -> Result<LoadCase, String> {
+    match text.trim().to_ascii_lowercase().as_str() {
+        "empty" => Ok(LoadCase::Empty),
+        "loaded" | "full" => Ok(LoadCase::Loaded),
+        other => match other.parse::<f64>() {
+            Ok(t) if t.is_finite() && (0.0..=1000.0).contains(&t) => {
+                Ok(LoadCase::Payload(t * 1000.0))
+            }
+            _ => Err("must be `empty`, `loaded` or a payload in tonnes from 0 to 1000".into()),
+        },
+    }
+}
+
+/// `--manoeuvres`: `none`, `standard` (or `all`: start, lane change and
+/// brake), or a comma list of `start`, `brake`, `lane-change`.
+pub fn manoeuvres(text: &str) -> Result<Manoeuvres, String> {
+    let t = text.trim().to_ascii_lowercase();
+    match t.as_str() {
+        "none" => return Ok(Manoeuvres::NONE),
+        "standard" | "all" => return Ok(Manoeuvres::STANDARD),
+        _ => {}
+    }
+    let mut m = Manoeuvres::NONE;
+    for part in t.split(',') {
+        match part.trim() {
+            "start" => m.start = true,
+            "brake" => m.brake = true,
+            "lane-change" | "lane" | "lanechange" => m.lane_change = true,
+            _ => {
+                return Err(
+                    "must be `none`, `standard`, or a comma list of start, brake, lane-change"
+                        .into(),
+                )
+            }
+        }
+    }
+    Ok(m)
+}
+
+/// `--road-class`: an ISO 8608 class letter A..H, case-insensitive.
+pub fn road_class(text: &str) -> Result<Iso8608Class, String> {
+    text.parse::<Iso8608Class>().map_err(|e| e.to_string())
+}
+
+/// `--cabin-objective`: what objective 1 measures.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CabinChoice {
+    /// The paper's unweighted RMS acceleration at the cabin CG.
+    Unweighted,
+    /// ISO 2631-1 Wk-weighted RMS a_w at the driver seat.
+    Weighted,
+}
+
+impl From<CabinChoice> for CabinObjective {
+    fn from(c: CabinChoice) -> Self {
+        match c {
+            CabinChoice::Unweighted => CabinObjective::Unweighted,
+            CabinChoice::Weighted => CabinObjective::Weighted,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn load_cases() {
+        assert_eq!(load_case("empty").unwrap(), LoadCase::Empty);
+        assert_eq!(load_case("Loaded").unwrap(), LoadCase::Loaded);
+        assert_eq!(load_case(" full ").unwrap(), LoadCase::Loaded);
+        assert_eq!(load_case("32").unwrap(), LoadCase::Payload(32000.0));
+        assert_eq!(load_case("48.5").unwrap(), LoadCase::Payload(48500.0));
+        for bad in ["heavy", "-3", "1001", "nan", ""] {
+            assert!(load_case(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn manoeuvre_lists() {
+        assert_eq!(manoeuvres("none").unwrap(), Manoeuvres::NONE);
+        assert_eq!(manoeuvres("Standard").unwrap(), Manoeuvres::STANDARD);
+        assert_eq!(manoeuvres("all").unwrap(), Manoeuvres::STANDARD);
+        assert_eq!(manoeuvres("start,brake").unwrap().label(), "start+brake");
+        assert_eq!(
+            manoeuvres("lane-change, start").unwrap().label(),
+            "start+lane-change"
+        );
+        assert!(manoeuvres("jump").is_err());
+        assert!(manoeuvres("start,,brake").is_err());
+    }
+
+    #[test]
+    fn road_classes() {
+        assert_eq!(road_class("d").unwrap(), Iso8608Class::D);
+        let e = road_class("I").unwrap_err();
+        assert!(e.contains("`I`") && e.contains("A, B"), "{e}");
+    }
+}
