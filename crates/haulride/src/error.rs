@@ -172,6 +172,11 @@ impl Error {
             Error::Optim(e) => optim(e),
             Error::Run(RunError::Optim(e)) => optim(e),
             Error::Run(RunError::Setting { .. } | RunError::Checkpoint { .. }) => Input,
+            // A file that is not there was an input (a checkpoint to
+            // resume); other file failures are in writing the output.
+            Error::Run(RunError::File(f)) if f.source.kind() == std::io::ErrorKind::NotFound => {
+                Input
+            }
             Error::Run(_) => Computation,
             Error::Equilibrium(_)
             | Error::NonFinite { .. }
