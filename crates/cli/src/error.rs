@@ -36,8 +36,8 @@ pub enum CliError {
     /// A library error, with a hint naming the flag or the command that
     /// addresses it.
     Library {
-        /// The library's error.
-        error: Error,
+        /// The library's error (boxed: it is large).
+        error: Box<Error>,
         /// Advice in command-line terms, appended after a semicolon.
         hint: Option<String>,
     },
@@ -56,7 +56,7 @@ impl CliError {
     /// A library error with a command-line hint.
     pub fn hinted(error: impl Into<Error>, hint: impl Into<String>) -> Self {
         CliError::Library {
-            error: error.into(),
+            error: Box::new(error.into()),
             hint: Some(hint.into()),
         }
     }
@@ -99,7 +99,7 @@ impl std::error::Error for CliError {
         match self {
             CliError::Usage { .. } => None,
             CliError::Threads(e) => Some(e),
-            CliError::Library { error, .. } => Some(error),
+            CliError::Library { error, .. } => Some(&**error),
         }
     }
 }
@@ -139,7 +139,10 @@ fn hint(error: &Error) -> Option<String> {
 impl From<Error> for CliError {
     fn from(error: Error) -> Self {
         let hint = hint(&error);
-        CliError::Library { error, hint }
+        CliError::Library {
+            error: Box::new(error),
+            hint,
+        }
     }
 }
 
