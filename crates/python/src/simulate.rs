@@ -1,0 +1,249 @@
+//! `simulate`, `road` and `wbv`: one run, one road and one ISO 2631-1
+//! evaluation, over the library's `sim`, `road` and `comfort` APIs as the
+//! CLI's `simulate`, `road` and `wbv` use them.
+
+use crate::{py_err, truck_source, value_err};
+use haulride::comfort::{ComfortError, ExposureSettings, Weighting};
+use haulride::error::Error;
+use haulride::input::design::Design;
+use haulride::input::load::LoadCase;
+use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
+use haulride::model::{DOF_NAMES, N_DOF, STRUT_NAMES, TYRE_NAMES};
+use haulride::road::source::{analyse, RoadSource};
+use haulride::road::Iso8608Class;
+use haulride::sim::scenario::{road_length_for, Prepared, PAPER_GD0};
+use haulride::sim::{CabinWbv, MeasurementPoint, Summary};
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::collections::BTreeMap;
+
+/// Checks a positive finite number not above `max`.
+fn positive(key: &str, v: f64, max: f64, unit: &str) -> PyResult<f64> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        Ok(v)
+    } else {
+        Err(value_err(format!(
+            "{key} = {v} must be greater than 0 and at most {max} {unit}"
+        )))
+    }
+}
+
+/// The road source: a file, an ISO 8608 class letter or a level `gd0_m3`.
+fn road_source(
+    road_class: Option<String>,
+    gd0_m3: Option<f64>,
+    road_file: Option<String>,
+    seed: u64,
+) -> PyResult<RoadSource> {
+    if let Some(p) = road_file {
+        if road_class.is_some() || gd0_m3.is_some() {
+            return Err(value_err(
+                "give road_file or a generated road (road_class / gd0_m3), not both",
+            ));
+        }
+        return Ok(RoadSource::File(p.into()));
+    }
+    let gd0 = match (road_class, gd0_m3) {
+        (Some(_), Some(_)) => return Err(value_err("give road_class or gd0_m3, not both")),
+        (Some(c), None) => c
+            .parse::<Iso8608Class>()
+            .map_err(|e| value_err(format!("road_class = {c:?}: {e}")))?
+            .gd0_m3(),
+        (None, Some(g)) => positive("gd0_m3", g, 1.0, "m^3")?,
+        (None, None) => PAPER_GD0,
+    };
+    Ok(RoadSource::Generated { gd0_m3: gd0, seed })
+}
+
+/// A `[sample][k]` series as an `(n, K)` array.
+fn rows<'py, const K: usize>(py: Python<'py>, v: &[[f64; K]]) -> Bound<'py, numpy::PyArray2<f64>> {
+    Array2::from_shape_fn((v.len(), K), |(i, j)| v[i][j]).into_pyarray(py)
+}
+
+/// See `haulride.simulate`.
+#[pyfunction]
+#[pyo3(signature = (load, speed_kmh, duration_s, road_seed, road_class, gd0_m3, road_file, manoeuvres, dt, output_hz, design, truck, truck_toml, weighting, exposure_h, point))]
+#[allow(clippy::too_many_arguments)]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    load: &str,
+    speed_kmh: f64,
+    duration_s: f64,
+    road_seed: u64,
+    road_class: Option<String>,
+    gd0_m3: Option<f64>,
+    road_file: Option<String>,
+    manoeuvres: &str,
+    dt: f64,
+    output_hz: f64,
+    design: Option<BTreeMap<String, f64>>,
+    truck: Option<String>,
+    truck_toml: Option<String>,
+    weighting: &str,
+    exposure_h: f64,
+    point: &str,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (base, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
+    let truck = match design {
+        Some(map) => {
+            let value = serde_json::to_value(&map).map_err(|e| value_err(e.to_string()))?;
+            let d: Design = serde_json::from_value(value).map_err(|e| {
+                value_err(format!(
+                    "design: {e} (keys: {})",
+                    haulride::input::design::DESIGN_KEYS.join(", ")
+                ))
+            })?;
+            d.apply(&base, "design").map_err(py_err)?
+        }
+        None => base,
+    };
+    let load = LoadCase::parse(load).map_err(py_err)?;
+    let speed = positive("speed_kmh", speed_kmh, 144.0, "km/h")? / 3.6;
+    let duration = positive("duration_s", duration_s, 1e5, "s")?;
+    let dt = positive("dt", dt, 0.01, "s")?;
+    let output_hz = positive("output_hz", output_hz, 1.0 / dt, "Hz (the integration rate)")?;
+    let weighting: Weighting = weighting
+        .parse()
+        .map_err(|e: ComfortError| value_err(format!("weighting: {e}")))?;
+    let hours = positive("exposure_h", exposure_h, 24.0, "h (one day)")?;
+    let exposure = ExposureSettings {
+        daily_exposure_h: hours,
+        k_factor: 1.0,
+        ..ExposureSettings::default()
+    };
+    let point = match point.trim().to_ascii_lowercase().as_str() {
+        "seat" => MeasurementPoint::Seat,
+        "cg" => MeasurementPoint::Cg,
+        _ => return Err(value_err(format!("point = {point:?} must be \"seat\" or \"cg\""))),
+    };
+    let manoeuvres = Manoeuvres::parse(manoeuvres).map_err(py_err)?;
+    let source = road_source(road_class, gd0_m3, road_file, road_seed)?;
+    let (series, summary_json) = py
+        .allow_threads(|| -> haulride::error::Result<_> {
+            let profile = DrivingProfile::new(speed, duration, manoeuvres)?;
+            let road = source.profile(&truck, road_length_for(profile.total_distance()))?;
+            let prepared = Prepared::new(&truck, load)?;
+            let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
+            let summary = Summary::new(&stats, &prepared.equilibrium);
+            let (wbv, why) =
+                match CabinWbv::evaluate(&series, &stats, point, weighting, &exposure) {
+                    Ok(w) => (Some(w), None),
+                    Err(Error::Comfort(e @ ComfortError::SignalTooShort { .. })) => {
+                        (None, Some(e.to_string()))
+                    }
+                    Err(e) => return Err(e),
+                };
+            let json = serde_json::json!({
+                "truck": truck.name,
+                "load": load.to_string(),
+                "speed_kmh": speed * 3.6,
+                "manoeuvres": manoeuvres.label(),
+                "road": source.describe(),
+                "seed": road_seed,
+                "dt_s": dt,
+                "summary": summary,
+                "wbv": wbv,
+                "wbv_not_evaluated": why,
+            });
+            Ok((series, json.to_string()))
+        })
+        .map_err(py_err)?;
+    let d = PyDict::new(py);
+    d.set_item("time", PyArray1::from_slice(py, &series.time))?;
+    d.set_item("distance", PyArray1::from_slice(py, &series.distance))?;
+    d.set_item("speed", PyArray1::from_slice(py, &series.speed))?;
+    d.set_item("manoeuvre_accel", rows(py, &series.manoeuvre))?;
+    d.set_item("q", rows::<N_DOF>(py, &series.q))?;
+    d.set_item("q_dot", rows::<N_DOF>(py, &series.q_dot))?;
+    d.set_item("q_ddot", rows::<N_DOF>(py, &series.q_ddot))?;
+    d.set_item("stroke", rows(py, &series.stroke))?;
+    d.set_item("gas_pressure", rows(py, &series.gas_pressure))?;
+    d.set_item("strut_force", rows(py, &series.strut_force))?;
+    d.set_item("tyre_force", rows(py, &series.tyre_force))?;
+    d.set_item("road", rows(py, &series.road))?;
+    d.set_item("full_rate_hz", series.full_rate_hz)?;
+    d.set_item("cabin_accel", PyArray1::from_slice(py, &series.cabin_accel))?;
+    d.set_item("seat_accel", PyArray1::from_slice(py, &series.seat_accel))?;
+    d.set_item("dof_names", DOF_NAMES.to_vec())?;
+    d.set_item("strut_names", STRUT_NAMES.to_vec())?;
+    d.set_item("tyre_names", TYRE_NAMES.to_vec())?;
+    d.set_item("summary_json", summary_json)?;
+    Ok(d)
+}
+
+/// See `haulride.road`.
+#[pyfunction]
+#[pyo3(signature = (road_class, gd0_m3, road_file, seed, length_m, truck, truck_toml))]
+pub fn road<'py>(
+    py: Python<'py>,
+    road_class: Option<String>,
+    gd0_m3: Option<f64>,
+    road_file: Option<String>,
+    seed: u64,
+    length_m: f64,
+    truck: Option<String>,
+    truck_toml: Option<String>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let (truck, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
+    let source = road_source(road_class, gd0_m3, road_file, seed)?;
+    let length = positive("length_m", length_m, 400_000.0, "m")?;
+    let (profile, fitted) = py
+        .allow_threads(|| -> haulride::error::Result<_> {
+            let profile = source.profile(&truck, length)?;
+            let fitted = analyse(&profile)?;
+            Ok((profile, fitted))
+        })
+        .map_err(py_err)?;
+    let dx = profile.dx();
+    let n = profile.n_points();
+    let distance: Vec<f64> = (0..n).map(|i| i as f64 * dx).collect();
+    let requested = match &source {
+        RoadSource::Generated { gd0_m3, .. } => Some(*gd0_m3),
+        RoadSource::File(_) => None,
+    };
+    let d = PyDict::new(py);
+    d.set_item("distance", PyArray1::from_vec(py, distance))?;
+    d.set_item("left", PyArray1::from_slice(py, profile.left()))?;
+    d.set_item("right", PyArray1::from_slice(py, profile.right()))?;
+    d.set_item("dx_m", dx)?;
+    d.set_item("length_m", profile.length())?;
+    d.set_item("source", source.describe())?;
+    d.set_item("requested_gd0_m3", requested)?;
+    d.set_item(
+        "fitted_json",
+        serde_json::to_string(&fitted).map_err(|e| value_err(e.to_string()))?,
+    )?;
+    Ok(d)
+}
+
+/// See `haulride.wbv`.
+#[pyfunction]
+#[pyo3(signature = (signal, fs, weighting, exposure_h))]
+pub fn wbv(
+    py: Python<'_>,
+    signal: PyReadonlyArray1<'_, f64>,
+    fs: f64,
+    weighting: &str,
+    exposure_h: f64,
+) -> PyResult<String> {
+    let weighting: Weighting = weighting
+        .parse()
+        .map_err(|e: ComfortError| value_err(format!("weighting: {e}")))?;
+    // Horizontal seat axes count 1.4 times in the health evaluation
+    // (ISO 2631-1, 7.2.3), as `haulride wbv`.
+    let k = if weighting == Weighting::Wd { 1.4 } else { 1.0 };
+    let hours = positive("exposure_h", exposure_h, 24.0, "h (one day)")?;
+    let fs = positive("fs", fs, 1e6, "Hz")?;
+    let settings = ExposureSettings {
+        daily_exposure_h: hours,
+        k_factor: k,
+        ..ExposureSettings::default()
+    };
+    let signal = signal.as_slice()?.to_vec();
+    let summary = py
+        .allow_threads(|| haulride::comfort::evaluate(&signal, fs, weighting, &settings))
+        .map_err(|e| value_err(e.to_string()))?;
+    serde_json::to_string(&summary).map_err(|e| value_err(e.to_string()))
+}

@@ -1,0 +1,97 @@
+"""The paper's optimisation problem for pymoo.
+
+>>> from pymoo.algorithms.moo.nsga2 import NSGA2
+>>> from pymoo.optimize import minimize
+>>> from haulride.pymoo import SuspensionProblem
+>>> res = minimize(SuspensionProblem(), NSGA2(pop_size=40), ("n_gen", 3), seed=1)
+
+Eight variables (:data:`haulride.DESIGN_KEYS`, bounds of the truck file),
+three objectives (``F``: RMS cabin vertical acceleration m/s^2, chassis roll
+deg, chassis pitch deg) and one inequality constraint ``G = violation``
+(m, stroke-band violation; ``G <= 0`` is feasible). A population is
+evaluated as one batch by the Rust library (``elementwise=False``).
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterable, Optional, Union
+
+import numpy as np
+from pymoo.core.problem import Problem
+
+import haulride
+
+
+class SuspensionProblem(Problem):
+    """pymoo ``Problem`` over :func:`haulride.evaluate_designs`.
+
+    Parameters
+    ----------
+    road_seeds, aggregate, cabin_objective, truck, threads, cvar_alpha :
+        As :func:`haulride.evaluate_designs`.
+    fast : bool
+        The batched SIMD path (default True: the optimiser's path of
+        ``haulride optimize``); False for the scalar reference path.
+    client : distributed.Client, optional
+        Evaluate every population on this Dask cluster
+        (:func:`haulride.distributed.evaluate_designs`, chunks of ``chunk_s``
+        seconds).
+
+    Designs that cannot be simulated get objectives
+    :data:`haulride.FAILED_OBJECTIVE` and a large violation, as in the Rust
+    optimiser. The evaluation outputs ``strokes`` (n, 4 mm) and
+    ``violation`` come along in ``out`` under those names.
+    """
+
+    def __init__(
+        self,
+        road_seeds: Union[int, Iterable[int]] = (1,),
+        aggregate: str = "mean",
+        cabin_objective: str = "unweighted",
+        truck: Any = None,
+        threads: Optional[int] = None,
+        *,
+        cvar_alpha: float = 0.8,
+        fast: bool = True,
+        client: Any = None,
+        chunk_s: float = 5.0,
+        **kwargs: Any,
+    ) -> None:
+        bounds, _ = haulride.design_space(truck)
+        self.options = dict(
+            road_seeds=haulride._seeds(road_seeds),
+            aggregate=aggregate,
+            cabin_objective=cabin_objective,
+            truck=haulride._path(truck, "truck"),
+            cvar_alpha=cvar_alpha,
+            fast=fast,
+        )
+        self.threads = threads
+        self.client = client
+        self.chunk_s = chunk_s
+        super().__init__(
+            n_var=8,
+            n_obj=3,
+            n_ieq_constr=1,
+            xl=np.array(bounds[:, 0]),
+            xu=np.array(bounds[:, 1]),
+            elementwise=False,
+            **kwargs,
+        )
+
+    def _evaluate(self, X: np.ndarray, out: dict, *args: Any, **kwargs: Any) -> None:
+        if self.client is None:
+            r = haulride.evaluate_designs(X, threads=self.threads, **self.options)
+        else:
+            from haulride import distributed
+
+            threads = 1 if self.threads is None else self.threads
+            r = distributed.evaluate_designs(X, self.client, chunk_s=self.chunk_s, threads=threads, **self.options)
+        F = np.where(np.isfinite(r["F"]), r["F"], haulride.FAILED_OBJECTIVE)
+        out["F"] = F
+        out["G"] = r["violation"][:, None]
+        out["strokes"] = r["strokes"]
+        out["violation"] = r["violation"]
+
+
+__all__ = ["SuspensionProblem"]
