@@ -32,9 +32,14 @@ impl TruckSource {
             TruckSource::File(path) => {
                 let p = std::path::Path::new(path);
                 let text = std::fs::read_to_string(p).map_err(|e| Error::io(p, e))?;
-                Ok((TruckSpec::from_toml_str(&text, &p.display().to_string())?, text))
+                Ok((
+                    TruckSpec::from_toml_str(&text, &p.display().to_string())?,
+                    text,
+                ))
             }
-            TruckSource::Text(text, name) => Ok((TruckSpec::from_toml_str(text, name)?, text.clone())),
+            TruckSource::Text(text, name) => {
+                Ok((TruckSpec::from_toml_str(text, name)?, text.clone()))
+            }
         }
     }
 }
@@ -200,9 +205,13 @@ pub fn evaluate_over_seeds(
                 if any_nan(j) {
                     f64::NAN
                 } else if j < 2 {
-                    outs.iter().map(|o| o.strokes_mm[j]).fold(f64::NEG_INFINITY, f64::max)
+                    outs.iter()
+                        .map(|o| o.strokes_mm[j])
+                        .fold(f64::NEG_INFINITY, f64::max)
                 } else {
-                    outs.iter().map(|o| o.strokes_mm[j]).fold(f64::INFINITY, f64::min)
+                    outs.iter()
+                        .map(|o| o.strokes_mm[j])
+                        .fold(f64::INFINITY, f64::min)
                 }
             });
             let failure = outs
@@ -224,7 +233,9 @@ pub fn evaluate_over_seeds(
 pub fn pool(threads: Option<usize>) -> std::result::Result<Option<Arc<rayon::ThreadPool>>, String> {
     let Some(n) = threads else { return Ok(None) };
     if n == 0 || n > 1024 {
-        return Err(format!("threads = {n} must be from 1 to 1024 (or None: all cores)"));
+        return Err(format!(
+            "threads = {n} must be from 1 to 1024 (or None: all cores)"
+        ));
     }
     static POOLS: OnceLock<Mutex<HashMap<usize, Arc<rayon::ThreadPool>>>> = OnceLock::new();
     let mut pools = POOLS.get_or_init(Default::default).lock().expect("pools");

@@ -35,9 +35,14 @@ pub(crate) fn value_err(msg: impl Into<String>) -> PyErr {
 }
 
 /// The truck named by a path or given as TOML text.
-pub(crate) fn truck_source(truck: Option<String>, truck_toml: Option<String>) -> PyResult<TruckSource> {
+pub(crate) fn truck_source(
+    truck: Option<String>,
+    truck_toml: Option<String>,
+) -> PyResult<TruckSource> {
     match (truck, truck_toml) {
-        (Some(_), Some(_)) => Err(value_err("give either truck (a file) or truck_toml (its text), not both")),
+        (Some(_), Some(_)) => Err(value_err(
+            "give either truck (a file) or truck_toml (its text), not both",
+        )),
         (Some(p), None) => Ok(TruckSource::File(p)),
         (None, Some(t)) => Ok(TruckSource::Text(t, "truck_toml".into())),
         (None, None) => Ok(TruckSource::Preset),
@@ -142,7 +147,14 @@ fn evaluate_designs<'py>(
 pub(crate) fn spec_bounds(spec: &haulride::input::truck::TruckSpec) -> Vec<(f64, f64)> {
     let o = &spec.optimisation;
     [
-        o.P_g0_kpa, o.P_g0_kpa, o.V_g0_l, o.V_g0_l, o.D_ball_mm, o.D_ball_mm, o.D_dv_mm, o.D_dv_mm,
+        o.P_g0_kpa,
+        o.P_g0_kpa,
+        o.V_g0_l,
+        o.V_g0_l,
+        o.D_ball_mm,
+        o.D_ball_mm,
+        o.D_dv_mm,
+        o.D_dv_mm,
     ]
     .iter()
     .map(|p| (p[0], p[1]))
@@ -174,7 +186,10 @@ fn truck_design_space<'py>(
 ) -> PyResult<(Bound<'py, numpy::PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
     let (spec, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
     let bounds = spec_bounds(&spec);
-    let b = Array2::from_shape_fn((8, 2), |(i, j)| if j == 0 { bounds[i].0 } else { bounds[i].1 });
+    let b = Array2::from_shape_fn(
+        (8, 2),
+        |(i, j)| if j == 0 { bounds[i].0 } else { bounds[i].1 },
+    );
     let r = haulride::input::design::Design::of_truck(&spec).to_vec();
     Ok((b.into_pyarray(py), PyArray1::from_vec(py, r)))
 }

@@ -10,7 +10,9 @@ use haulride::suspension::{
     DesignOutcome, StudyContext, SuspensionProblem, SuspensionStudy, TuningScenario,
     SUSPENSION_PROBLEM,
 };
-use haulride_optim::runner::{drive, Campaign, CampaignSettings, Checkpoint, Ending, Flow, RunSummary};
+use haulride_optim::runner::{
+    drive, Campaign, CampaignSettings, Checkpoint, Ending, Flow, RunSummary,
+};
 use haulride_optim::{Evaluation, Problem};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyReadonlyArray1, PyReadonlyArray2};
@@ -289,7 +291,8 @@ pub fn optimize<'py>(
                 None => TruckSource::Preset,
             };
             let study = Study::new(truck, road_seeds, (aggregate, cvar_alpha), cabin_objective)?;
-            let settings = CampaignSettings::new(pop, gens, seed).map_err(|e| value_err(e.to_string()))?;
+            let settings =
+                CampaignSettings::new(pop, gens, seed).map_err(|e| value_err(e.to_string()))?;
             let dir = out.unwrap_or_else(|| PathBuf::from("out/optimize"));
             (study, Ok(settings), dir)
         }

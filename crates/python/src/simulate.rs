@@ -103,7 +103,12 @@ pub fn simulate<'py>(
     let speed = positive("speed_kmh", speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("duration_s", duration_s, 1e5, "s")?;
     let dt = positive("dt", dt, 0.01, "s")?;
-    let output_hz = positive("output_hz", output_hz, 1.0 / dt, "Hz (the integration rate)")?;
+    let output_hz = positive(
+        "output_hz",
+        output_hz,
+        1.0 / dt,
+        "Hz (the integration rate)",
+    )?;
     let weighting: Weighting = weighting
         .parse()
         .map_err(|e: ComfortError| value_err(format!("weighting: {e}")))?;
@@ -116,7 +121,11 @@ pub fn simulate<'py>(
     let point = match point.trim().to_ascii_lowercase().as_str() {
         "seat" => MeasurementPoint::Seat,
         "cg" => MeasurementPoint::Cg,
-        _ => return Err(value_err(format!("point = {point:?} must be \"seat\" or \"cg\""))),
+        _ => {
+            return Err(value_err(format!(
+                "point = {point:?} must be \"seat\" or \"cg\""
+            )))
+        }
     };
     let manoeuvres = Manoeuvres::parse(manoeuvres).map_err(py_err)?;
     let source = road_source(road_class, gd0_m3, road_file, road_seed)?;
@@ -127,14 +136,14 @@ pub fn simulate<'py>(
             let prepared = Prepared::new(&truck, load)?;
             let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
             let summary = Summary::new(&stats, &prepared.equilibrium);
-            let (wbv, why) =
-                match CabinWbv::evaluate(&series, &stats, point, weighting, &exposure) {
-                    Ok(w) => (Some(w), None),
-                    Err(Error::Comfort(e @ ComfortError::SignalTooShort { .. })) => {
-                        (None, Some(e.to_string()))
-                    }
-                    Err(e) => return Err(e),
-                };
+            let (wbv, why) = match CabinWbv::evaluate(&series, &stats, point, weighting, &exposure)
+            {
+                Ok(w) => (Some(w), None),
+                Err(Error::Comfort(e @ ComfortError::SignalTooShort { .. })) => {
+                    (None, Some(e.to_string()))
+                }
+                Err(e) => return Err(e),
+            };
             let json = serde_json::json!({
                 "truck": truck.name,
                 "load": load.to_string(),
