@@ -16,12 +16,11 @@ picks its SIMD kernel at run time.
 
 from __future__ import annotations
 
+import json
 import math
 import time
 import uuid
-from typing import Any, Callable, Dict, Iterable, Optional, Union
-
-import json
+from typing import Any, Dict, Iterable, Optional, Union
 
 import numpy as np
 
@@ -48,7 +47,8 @@ def seconds_per_design(**kwargs: Any) -> float:
     kw = {k: v for k, v in kwargs.items() if k != "threads"}
     key = json.dumps(kw, sort_keys=True, default=str)
     if key not in _calibration:
-        R = np.repeat(haulride.design_space(kw.get("truck"))[1][None, :], CHUNK_MULTIPLE, axis=0)
+        _, r = _haulride.truck_design_space(kw.get("truck"), kw.get("truck_toml"))
+        R = np.repeat(r[None, :], CHUNK_MULTIPLE, axis=0)
         haulride.evaluate_designs(R[:1], threads=1, **kw)  # builds the roads
         t = time.perf_counter()
         haulride.evaluate_designs(R, threads=1, **kw)

@@ -175,6 +175,9 @@ fn check_designs(
     Ok(evaluate::check_designs(&xs, &spec_bounds(&spec)).err())
 }
 
+/// Bounds `(8, 2)` and reference design `(8,)` as NumPy arrays.
+type DesignSpace<'py> = (Bound<'py, numpy::PyArray2<f64>>, Bound<'py, PyArray1<f64>>);
+
 /// Bounds (n x 2) and the reference design R of a truck (default: the
 /// built-in CAT 775 preset).
 #[pyfunction]
@@ -183,7 +186,7 @@ fn truck_design_space<'py>(
     py: Python<'py>,
     truck: Option<String>,
     truck_toml: Option<String>,
-) -> PyResult<(Bound<'py, numpy::PyArray2<f64>>, Bound<'py, PyArray1<f64>>)> {
+) -> PyResult<DesignSpace<'py>> {
     let (spec, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
     let bounds = spec_bounds(&spec);
     let b = Array2::from_shape_fn(

@@ -185,6 +185,7 @@ pub fn simulate<'py>(
 /// See `haulride.road`.
 #[pyfunction]
 #[pyo3(signature = (road_class, gd0_m3, road_file, seed, length_m, truck, truck_toml))]
+#[allow(clippy::too_many_arguments)]
 pub fn road<'py>(
     py: Python<'py>,
     road_class: Option<String>,
