@@ -45,6 +45,9 @@ def seconds_per_design(**kwargs: Any) -> float:
     :data:`CHUNK_MULTIPLE` copies of the reference design run here (cached
     per option set; the road of each seed is generated before timing)."""
     kw = {k: v for k, v in kwargs.items() if k != "threads"}
+    kw["road_seeds"] = haulride._seeds(kw.get("road_seeds", (1,)))
+    defaults = dict(aggregate="mean", cabin_objective="unweighted", truck=None, truck_toml=None, cvar_alpha=0.8, fast=False)
+    kw = {**defaults, **kw}
     key = json.dumps(kw, sort_keys=True, default=str)
     if key not in _calibration:
         _, r = _haulride.truck_design_space(kw.get("truck"), kw.get("truck_toml"))
