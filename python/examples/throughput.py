@@ -50,7 +50,7 @@ def main():
         r1 = rate(m, lambda: haulride.evaluate_designs(X[:m], threads=1, fast=fast))
         ra = rate(m, lambda: haulride.evaluate_designs(X[:m], threads=None, fast=fast))
         print(f"local {label}, {m} designs: {r1:.1f} designs/s on 1 thread, {ra:.1f} designs/s on all cores")
-    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as c, Client(c) as client:
+    with LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=":0") as c, Client(c) as client:
         for fast in (False, True):
             m = sizes[fast]
             label = "fast" if fast else "reference"

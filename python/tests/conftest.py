@@ -37,6 +37,6 @@ def cluster():
     """A 2-worker LocalCluster (processes, one thread each) and its client."""
     distributed = pytest.importorskip("distributed")
     with distributed.LocalCluster(
-        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None, silence_logs=40
+        n_workers=2, processes=True, threads_per_worker=1, dashboard_address=":0", silence_logs=40
     ) as c, distributed.Client(c) as client:
         yield client
