@@ -79,7 +79,7 @@ def test_wbv_matches_the_cli(cli, tmp_path, weighting):
     c = cli("wbv", "--input", p, "--column", "a", "--fs", run["full_rate_hz"], "--weighting", weighting.lower(), "--json")
     for k, v in ours.items():
         assert c[k] == v, k
-    assert ours["a_w_mps2"] > 0 if "a_w_mps2" in ours else True
+    assert ours["a_w_mps2"] > 0
 
 
 def test_wbv_rejects_bad_input():
