@@ -6,9 +6,17 @@
 //! reader (or a run interrupted at any point) sees either the old file or
 //! the complete new one, never a half-written file.
 //!
+//! Output folders of long runs are claimed with [`OutputLock::claim`]:
+//! refused when they hold another run, locked while running, and cleaned of
+//! temporaries left by killed writes.
+//!
 //! Errors are [`FileError`]: the operating-system error together with the
 //! path it concerns.
 #![warn(missing_docs)]
+
+mod folder;
+
+pub use folder::{remove_stale_temporaries, Claim, FolderError, OutputLock, LOCK_FILE};
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
