@@ -41,6 +41,10 @@ pub struct Args {
     /// Seed of the optimiser.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Optimiser: `nsga2` (the paper's) or `nsga3` (reference directions,
+    /// for three objectives).
+    #[arg(long, default_value = "nsga2")]
+    algorithm: String,
     /// Seed of the road realisation shared by every design.
     #[arg(long, default_value_t = 1)]
     road_seed: u64,
@@ -226,12 +230,17 @@ pub fn run(a: Args) -> Result<()> {
         }
         None => {
             let (dp, dg) = target.defaults();
-            let settings =
-                CampaignSettings::new(a.pop.unwrap_or(dp), a.gens.unwrap_or(dg), a.seed)?;
+            let settings = CampaignSettings::with_algorithm(
+                &a.algorithm,
+                a.pop.unwrap_or(dp),
+                a.gens.unwrap_or(dg),
+                a.seed,
+            )?;
             if !a.quiet {
                 eprintln!(
-                    "optimising {} with NSGA-II: population {}, {} generations, seed {}, {} threads -> {}",
+                    "optimising {} with {}: population {}, {} generations, seed {}, {} threads -> {}",
                     target.name(),
+                    settings.algorithm.name(),
                     settings.pop,
                     settings.gens,
                     settings.seed,
@@ -298,8 +307,9 @@ pub fn run(a: Args) -> Result<()> {
     }
     if !a.quiet {
         println!(
-            "{}: {} evaluations in {:.1} s on {} threads (seed {}); front of {} designs, normalised hypervolume {:.4}{}",
+            "{} ({}): {} evaluations in {:.1} s on {} threads (seed {}); front of {} designs, normalised hypervolume {:.4}{}",
             finish.problem,
+            finish.algorithm,
             finish.evaluations,
             finish.wall_s,
             threads,

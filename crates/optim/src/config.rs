@@ -7,7 +7,8 @@ use super::error::OptimError;
 /// All parameters of [`super::nsga2::Nsga2`]. The defaults are those of
 /// Deb et al. 2002, Section V (crossover probability 0.9, mutation
 /// probability `1/n_var`, `eta_c = 15` as in pymoo/Deb's later code,
-/// `eta_m = 20`) with a population of 100 over 250 generations.
+/// `eta_m = 20`) with a population of 100, and pymoo's elimination of
+/// duplicate offspring. How long it runs is a [`crate::Termination`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Nsga2Config {
@@ -15,9 +16,6 @@ pub struct Nsga2Config {
     /// generation. An odd size works: the last mating's second child is
     /// discarded.
     pub pop_size: usize,
-    /// Number of generations after the initial population (`>= 1`); a full
-    /// run evaluates `pop_size * (n_gen + 1)` decision vectors.
-    pub n_gen: usize,
     /// Seed of the random stream (`crate::rng::Rng::new(seed)`).
     pub seed: u64,
     /// SBX distribution index `eta_c > 0`.
@@ -28,18 +26,26 @@ pub struct Nsga2Config {
     pub eta_m: f64,
     /// Per-variable mutation probability in `[0, 1]`; `None` means `1/n_var`.
     pub p_m: Option<f64>,
+    /// Probability that a child is mutated at all (its variables then each
+    /// with `p_m`), in `[0, 1]`: 1 in Deb's code, 0.9 in pymoo's `PM`.
+    pub p_mutate_child: f64,
+    /// Drop offspring that repeat a member of the population or another
+    /// offspring and mate again for the missing ones (pymoo's default,
+    /// see [`crate::operators::make_offspring`]).
+    pub eliminate_duplicates: bool,
 }
 
 impl Default for Nsga2Config {
     fn default() -> Self {
         Nsga2Config {
             pop_size: 100,
-            n_gen: 250,
             seed: 1,
             eta_c: 15.0,
             p_c: 0.9,
             eta_m: 20.0,
             p_m: None,
+            p_mutate_child: 1.0,
+            eliminate_duplicates: true,
         }
     }
 }
@@ -57,9 +63,6 @@ impl Nsga2Config {
         if self.pop_size < 4 {
             return bad("pop_size", self.pop_size.to_string(), "at least 4");
         }
-        if self.n_gen < 1 {
-            return bad("n_gen", self.n_gen.to_string(), "at least 1");
-        }
         if !(self.eta_c.is_finite() && self.eta_c > 0.0) {
             return bad("eta_c", self.eta_c.to_string(), "a finite number > 0");
         }
@@ -68,6 +71,13 @@ impl Nsga2Config {
         }
         if !(0.0..=1.0).contains(&self.p_c) {
             return bad("p_c", self.p_c.to_string(), "a probability in [0, 1]");
+        }
+        if !(0.0..=1.0).contains(&self.p_mutate_child) {
+            return bad(
+                "p_mutate_child",
+                self.p_mutate_child.to_string(),
+                "a probability in [0, 1]",
+            );
         }
         if let Some(p_m) = self.p_m {
             if !(0.0..=1.0).contains(&p_m) {
@@ -101,13 +111,6 @@ mod tests {
                     ..Default::default()
                 },
                 "pop_size",
-            ),
-            (
-                Nsga2Config {
-                    n_gen: 0,
-                    ..Default::default()
-                },
-                "n_gen",
             ),
             (
                 Nsga2Config {

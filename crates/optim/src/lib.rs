@@ -1,27 +1,28 @@
 //! # haulride-optim
 //!
-//! Multi-objective optimisation: NSGA-II with its operators, quality
-//! indicators and standard test problems. Nothing here knows what is being
-//! optimised; a caller implements [`Problem`].
+//! Multi-objective optimisation: NSGA-II and NSGA-III with their operators,
+//! quality indicators and standard test problems. Nothing here knows what
+//! is being optimised; a caller implements [`Problem`].
 //!
 //! The vocabulary follows pymoo: a batch-first [`Problem`] returns an
 //! [`Evaluation`] (objectives, aggregated constraint violation, extras) per
-//! decision vector; NSGA-II is assembled from sampling
-//! ([`sampling`]), mating selection ([`selection`]), crossover
-//! ([`crossover`]), mutation ([`mutation`]) and survival ([`survival`],
-//! built on [`sorting`] and [`crowding`]). As in argmin, the algorithm is a
-//! pure state machine ([`Nsga2::init`], [`Nsga2::step`]) whose whole state
-//! ([`Nsga2State`]) serialises to JSON; logging, progress and checkpoints
-//! are observers passed to [`run`] / [`Nsga2::resume`].
+//! decision vector; a genetic algorithm is assembled from operators
+//! ([`operators`]: sampling, crossover, mutation, duplicate elimination),
+//! mating selection ([`selection`]) and survival ([`survival`] for NSGA-II,
+//! [`nsga3`] for NSGA-III). As in argmin, an [`Algorithm`] is a pure state
+//! machine (`init`, `step`) whose whole state serialises to JSON; the loop,
+//! its [`Termination`] and its observers belong to the driver:
+//! [`minimize`] without files, [`runner`] with the archive, history and
+//! checkpoints of a long campaign.
 //!
 //! # Example
 //! ```
 //! use std::ops::ControlFlow;
-//! use haulride_optim::{self as optim, problems, Nsga2Config};
+//! use haulride_optim::{minimize, problems, Nsga2, Nsga2Config, PopulationState, Termination};
 //!
 //! let problem = problems::by_name("zdt1").unwrap();
-//! let config = Nsga2Config { pop_size: 20, n_gen: 5, ..Default::default() };
-//! let state = optim::run(&*problem, &config, |_, record| {
+//! let nsga2 = Nsga2::new(Nsga2Config { pop_size: 20, ..Default::default() }).unwrap();
+//! let state = minimize(&nsga2, &*problem, &Termination::generations(6), |_, record| {
 //!     // e.g. append record.offspring to a log, write a checkpoint ...
 //!     assert!(record.n_evaluations <= 120);
 //!     ControlFlow::Continue(())
@@ -38,9 +39,12 @@
 //!   evaluated. Results are therefore bitwise identical whatever the number
 //!   of threads `evaluate_batch` uses, provided the problem's evaluation of
 //!   one vector is itself deterministic.
-//! - Generation counting follows Deb's code: generation 0 is the random
-//!   initial population, `n_gen` further generations follow, so a full run
-//!   costs `pop_size * (n_gen + 1)` evaluations.
+//! - Generation counting, one convention everywhere (algorithms, runner,
+//!   CLI, as pymoo's): generation 1 is the random initial population, so
+//!   `Termination::generations(n)` costs at most `pop_size * n` evaluations.
+//! - Duplicate elimination (pymoo's default, on in both algorithms): an
+//!   offspring equal to a population member or another offspring is
+//!   replaced by mating again ([`operators::make_offspring`]).
 //! - Mating selection: binary tournament where constraint domination
 //!   decides first, then rank, then crowding distance, then a coin
 //!   ([`selection::binary_tournament`]); rank and crowding are those
@@ -51,6 +55,7 @@
 //!   reference code (per-variable crossover probability 0.5 and a random
 //!   swap of the two children). Odd `pop_size` is allowed: the last
 //!   mating's second child is dropped.
+//! - See `docs/optimiser.md` for the comparison with pymoo 0.6.2.
 //! - Invalid evaluations (wrong number of objectives, non-finite
 //!   objectives/extras, negative or non-finite violation) stop the run with
 //!   an error instead of being silently ranked; a problem whose model can
@@ -61,6 +66,7 @@
 //!   nothing (the paper's formula would divide by zero).
 #![warn(missing_docs)]
 
+pub mod algorithm;
 pub mod config;
 pub mod crossover;
 pub mod crowding;
@@ -70,9 +76,12 @@ pub mod indicators;
 pub mod individual;
 pub mod mutation;
 pub mod nsga2;
+pub mod nsga3;
+pub mod operators;
 pub mod pareto;
 pub mod problem;
 pub mod problems;
+pub mod reference_directions;
 pub mod rng;
 pub mod runner;
 pub mod sampling;
@@ -81,11 +90,16 @@ pub mod sorting;
 pub mod state;
 pub mod survival;
 
+pub use algorithm::{
+    minimize, Algorithm, AlgorithmConfig, AnyAlgorithm, AnyState, PopulationState, Termination,
+    ALGORITHM_NAMES,
+};
 pub use config::Nsga2Config;
 pub use error::OptimError;
 pub use indicators::{hypervolume, igd, ObjectiveFrame};
 pub use individual::Individual;
-pub use nsga2::{run, Nsga2};
+pub use nsga2::Nsga2;
+pub use nsga3::{Nsga3, Nsga3Config, Nsga3State};
 pub use pareto::ParetoFront;
 pub use problem::{aggregate_violation, evaluate_population, Evaluation, Problem};
 pub use problems::{by_name, TestProblem, TEST_PROBLEM_NAMES};

@@ -13,6 +13,25 @@ pub struct PolynomialMutation {
     pub probability: f64,
 }
 
+/// Polynomial mutation applied to a whole child with probability
+/// `child_probability` (one draw per child, before the per-variable draws;
+/// pymoo's `Mutation.prob`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChildMutation {
+    /// The per-variable operator.
+    pub inner: PolynomialMutation,
+    /// Probability that a child is mutated at all.
+    pub child_probability: f64,
+}
+
+impl crate::operators::Mutation for ChildMutation {
+    fn mutate(&self, x: &mut [f64], bounds: &[(f64, f64)], rng: &mut Rng) {
+        if self.child_probability >= 1.0 || rng.next_f64() < self.child_probability {
+            self.inner.mutate(x, bounds, rng);
+        }
+    }
+}
+
 impl PolynomialMutation {
     /// Mutates `x` in place, each variable kept inside `bounds`.
     ///

@@ -1,10 +1,10 @@
 //! What NSGA-II carries from one generation to the next, and what each
-//! generation reports.
+//! generation of any algorithm reports.
 
 use serde::{Deserialize, Serialize};
 
 use super::individual::Individual;
-use super::pareto::ParetoFront;
+use crate::algorithm::PopulationState;
 use crate::rng::Rng;
 
 /// The complete state of an NSGA-II run between two generations. Written to
@@ -13,7 +13,8 @@ use crate::rng::Rng;
 /// exact floats).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Nsga2State {
-    /// Generations completed after the initial population (0 after `init`).
+    /// Generations completed, the initial population counted (1 after
+    /// `init`).
     pub generation: usize,
     /// The current parent population, `pop_size` evaluated individuals.
     pub population: Vec<Individual>,
@@ -30,31 +31,26 @@ pub struct Nsga2State {
     pub n_evaluations: usize,
 }
 
-impl Nsga2State {
-    /// Fraction of the population that is feasible, in `[0, 1]`.
-    pub fn feasible_fraction(&self) -> f64 {
-        if self.population.is_empty() {
-            return 0.0;
-        }
-        let feasible = self.population.iter().filter(|i| i.is_feasible()).count();
-        feasible as f64 / self.population.len() as f64
+impl PopulationState for Nsga2State {
+    fn population(&self) -> &[Individual] {
+        &self.population
     }
-
-    /// Number of members in the first (constraint-)non-dominated front.
-    pub fn first_front_size(&self) -> usize {
+    fn generation(&self) -> usize {
+        self.generation
+    }
+    fn n_evaluations(&self) -> usize {
+        self.n_evaluations
+    }
+    /// Number of members of rank 0.
+    fn first_front_size(&self) -> usize {
         self.rank.iter().filter(|&&r| r == 0).count()
-    }
-
-    /// The feasible non-dominated members of the population.
-    pub fn pareto_front(&self) -> ParetoFront {
-        ParetoFront::from_individuals(&self.population)
     }
 }
 
 /// What one generation produced, for logging and progress display.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GenerationRecord {
-    /// Generation number (0 = the initial population).
+    /// Generation number (1 = the initial population).
     pub generation: usize,
     /// Every decision vector evaluated in this generation with its
     /// evaluation, in evaluation order (for generation 0: the initial
@@ -69,14 +65,14 @@ pub struct GenerationRecord {
 }
 
 impl GenerationRecord {
-    /// The record of generation 0 of a freshly initialised `state`: all
-    /// initial evaluations (use it to log them; `run` passes it to the
-    /// observer).
-    pub fn initial(state: &Nsga2State) -> Self {
+    /// The record of generation 1 of a freshly initialised `state`: all
+    /// initial evaluations (use it to log them; [`crate::minimize`] passes
+    /// it to the observer).
+    pub fn initial<S: PopulationState>(state: &S) -> Self {
         GenerationRecord {
-            generation: state.generation,
-            offspring: state.population.clone(),
-            n_evaluations: state.n_evaluations,
+            generation: state.generation(),
+            offspring: state.population().to_vec(),
+            n_evaluations: state.n_evaluations(),
             feasible_fraction: state.feasible_fraction(),
             first_front_size: state.first_front_size(),
         }

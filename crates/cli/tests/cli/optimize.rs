@@ -64,8 +64,18 @@ fn suspension_run_writes_every_output_and_r_equals_evaluate() {
 }
 
 fn interrupted_equals_uninterrupted(problem: &str, pop: &str, gens: &str, stop: &str) {
-    let full = temp_dir(&format!("{problem}-full"));
-    let part = temp_dir(&format!("{problem}-part"));
+    interrupted_equals_uninterrupted_with(problem, pop, gens, stop, "nsga2");
+}
+
+fn interrupted_equals_uninterrupted_with(
+    problem: &str,
+    pop: &str,
+    gens: &str,
+    stop: &str,
+    algorithm: &str,
+) {
+    let full = temp_dir(&format!("{problem}-{algorithm}-full"));
+    let part = temp_dir(&format!("{problem}-{algorithm}-part"));
     let base = [
         "optimize",
         "--problem",
@@ -76,6 +86,8 @@ fn interrupted_equals_uninterrupted(problem: &str, pop: &str, gens: &str, stop: 
         gens,
         "--seed",
         "7",
+        "--algorithm",
+        algorithm,
         "--quiet",
     ];
     let mut a: Vec<&str> = base.to_vec();
@@ -98,6 +110,8 @@ fn interrupted_equals_uninterrupted(problem: &str, pop: &str, gens: &str, stop: 
             "{problem}: {f} differs after resume"
         );
     }
+    let run: serde_json::Value = serde_json::from_str(&read(&part.join("run.json"))).unwrap();
+    assert_eq!(run["algorithm"], algorithm);
     let _ = std::fs::remove_dir_all(full);
     let _ = std::fs::remove_dir_all(part);
 }
@@ -106,6 +120,15 @@ fn interrupted_equals_uninterrupted(problem: &str, pop: &str, gens: &str, stop: 
 fn resume_after_interruption_gives_the_uninterrupted_front() {
     interrupted_equals_uninterrupted("zdt1", "20", "30", "12");
     interrupted_equals_uninterrupted("tnk", "20", "10", "4");
+}
+
+#[test]
+fn nsga3_resumes_to_the_uninterrupted_front() {
+    interrupted_equals_uninterrupted_with("dtlz2", "20", "12", "5", "nsga3");
+    interrupted_equals_uninterrupted_with("suspension", "8", "3", "2", "nsga3");
+    let (code, _, err) = haulride(&["optimize", "--problem", "zdt1", "--algorithm", "moead"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("moead") && err.contains("nsga3"), "{err}");
 }
 
 #[test]

@@ -200,7 +200,8 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         .meta(
             "Optimiser",
             &format!(
-                "NSGA-II, population {} × {} generations = {} designs, seed {} ({} budget{})",
+                "{}, population {} × {} generations = {} designs, seed {} ({} budget{})",
+                algorithm_label(&data.run.algorithm),
                 m.pop,
                 m.gens,
                 data.run.evaluations,
@@ -278,9 +279,10 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
 
     let s = r.section("Optimisation (paper Figure 4, Table 4)");
     s.paragraph(&format!(
-        "NSGA-II over the eight strut parameters, minimising the RMS cabin vertical \
+        "{} over the eight strut parameters, minimising the RMS cabin vertical \
          acceleration, chassis roll and chassis pitch combined over both runs, with every \
          strut's stroke kept in the band; {} designs evaluated, {} in the final front.",
+        algorithm_label(&data.run.algorithm),
         data.run.evaluations,
         data.pareto.len()
     ));
@@ -363,4 +365,14 @@ pub fn build_report(data: &StudyData, dir: &Path, png: bool) -> Result<ReportFil
         report,
         figures: written,
     })
+}
+
+/// The display name of the algorithm recorded in `run.json` (`nsga2` is the
+/// paper's NSGA-II).
+fn algorithm_label(name: &str) -> String {
+    match name {
+        "nsga2" => "NSGA-II (the paper's optimiser)".to_string(),
+        "nsga3" => "NSGA-III (Deb & Jain 2014, Das-Dennis reference directions)".to_string(),
+        other => other.to_string(),
+    }
 }

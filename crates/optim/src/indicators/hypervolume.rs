@@ -10,10 +10,12 @@ use crate::error::OptimError;
 ///
 /// Exact for 1, 2 and 3 objectives: 2-D by a sweep over the staircase of
 /// non-dominated points sorted by `f1`; 3-D by the dimension-sweep
-/// algorithm (slicing along `f3`; each slab's area is the 2-D hypervolume
-/// of the points below it, kept as an incrementally updated staircase;
-/// cf. Beume, Fonseca, López-Ibáñez, Paquete & Vahrenhold 2009), `O(n^2)`
-/// time. Other dimensions are rejected.
+/// algorithm HV3D of Beume, Fonseca, López-Ibáñez, Paquete & Vahrenhold
+/// 2009 ("On the complexity of computing the hypervolume indicator", IEEE
+/// TEC 13(5), Section III): points in increasing `f3`, the area of the
+/// staircase of the points seen so far (in `f1`, `f2`) kept in a balanced
+/// search tree and updated with each insertion, so `O(n log n)` time
+/// ([`sweep_3d`]). Other dimensions are rejected.
 pub fn hypervolume<V: AsRef<[f64]>>(points: &[V], reference: &[f64]) -> Result<f64, OptimError> {
     let dim = reference.len();
     if !(1..=3).contains(&dim) {
@@ -45,7 +47,83 @@ pub fn hypervolume<V: AsRef<[f64]>>(points: &[V], reference: &[f64]) -> Result<f
     })
 }
 
-fn sweep_3d(mut points: Vec<&[f64]>, reference: &[f64]) -> f64 {
+/// A total order on `f64` for tree keys (inputs are finite).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Key(f64);
+
+impl Eq for Key {}
+
+impl PartialOrd for Key {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Key {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.0.total_cmp(&other.0)
+    }
+}
+
+/// 3-D hypervolume of points that all strictly dominate `reference`, by
+/// the `O(n log n)` dimension sweep: the 2-D staircase (`f1` ascending, so
+/// `f2` descending) lives in a `BTreeMap` from `f1` to `f2` together with
+/// its dominated area inside `[.., r1] x [.., r2]`. A new point that the
+/// staircase already dominates in (`f1`, `f2`) is skipped; otherwise the
+/// steps it dominates are removed (each point is removed at most once) and
+/// the area grows by the part of `[f1, r1] x [f2, r2]` not covered yet.
+/// Between consecutive `f3` values the volume grows by area times height.
+pub fn sweep_3d(mut points: Vec<&[f64]>, reference: &[f64]) -> f64 {
+    use std::collections::BTreeMap;
+    points.sort_by(|a, b| a[2].total_cmp(&b[2]));
+    let (r1, r2) = (reference[0], reference[1]);
+    let mut stair: BTreeMap<Key, f64> = BTreeMap::new();
+    let mut area = 0.0;
+    let mut volume = 0.0;
+    for (k, p) in points.iter().enumerate() {
+        let (x, y) = (p[0], p[1]);
+        // A step at x with f2 <= y, or strictly left of x with f2 <= y,
+        // dominates (x, y) in the first two objectives.
+        let left = stair.range(..Key(x)).next_back().map(|(_, &ly)| ly);
+        let dominated =
+            stair.get(&Key(x)).is_some_and(|&ay| ay <= y) || left.is_some_and(|ly| ly <= y);
+        if !dominated {
+            // Walk the steps at or right of x: those with f2 >= y are
+            // dominated by p; between them the uncovered strip is
+            // [from, step) x [y, upper).
+            let mut upper = left.unwrap_or(r2);
+            let mut from = x;
+            let mut removed = Vec::new();
+            let mut right_x = r1;
+            for (kx, &ky) in stair.range(Key(x)..) {
+                if ky < y {
+                    right_x = kx.0;
+                    break;
+                }
+                area += (kx.0 - from) * (upper - y);
+                from = kx.0;
+                upper = ky;
+                removed.push(*kx);
+            }
+            area += (right_x - from) * (upper - y);
+            for kx in removed {
+                stair.remove(&kx);
+            }
+            stair.insert(Key(x), y);
+        }
+        let next = points.get(k + 1).map_or(reference[2], |q| q[2]);
+        let height = next - p[2];
+        if height > 0.0 {
+            volume += area * height;
+        }
+    }
+    volume
+}
+
+/// The former `O(n^2)` 3-D sweep (the staircase recomputed per slab), kept
+/// as an independent reference to check [`sweep_3d`] against. Points must
+/// strictly dominate `reference`.
+pub fn sweep_3d_quadratic(mut points: Vec<&[f64]>, reference: &[f64]) -> f64 {
     points.sort_by(|a, b| a[2].total_cmp(&b[2]));
     let mut stair = Staircase::default();
     let mut volume = 0.0;

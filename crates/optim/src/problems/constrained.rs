@@ -158,13 +158,16 @@ impl Osy {
             + (x[3] - 4.0).powi(2)
             + (x[4] - 1.0).powi(2));
         let f2 = x.iter().map(|v| v * v).sum();
+        // Each constraint divided by its constant, as in pymoo's OSY, so
+        // that the aggregated violation weighs them alike (Deb 2000,
+        // Section 4.1 normalises constraints the same way).
         let g = vec![
-            2.0 - x[0] - x[1],
-            x[0] + x[1] - 6.0,
-            x[1] - x[0] - 2.0,
-            x[0] - 3.0 * x[1] - 2.0,
-            (x[2] - 3.0).powi(2) + x[3] - 4.0,
-            4.0 - (x[4] - 3.0).powi(2) - x[5],
+            (2.0 - x[0] - x[1]) / 2.0,
+            (x[0] + x[1] - 6.0) / 6.0,
+            (x[1] - x[0] - 2.0) / 2.0,
+            (x[0] - 3.0 * x[1] - 2.0) / 2.0,
+            ((x[2] - 3.0).powi(2) + x[3] - 4.0) / 4.0,
+            (4.0 - (x[4] - 3.0).powi(2) - x[5]) / 4.0,
         ];
         constrained(vec![f1, f2], g)
     }

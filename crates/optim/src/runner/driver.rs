@@ -8,11 +8,14 @@
 
 use super::Result;
 use super::{
-    write_evaluations_csv, write_history_csv, write_pareto_csv, Campaign, Columns, HistoryRow,
+    evaluation_rows, evaluations_header, write_history_csv, write_pareto_csv, Campaign,
+    CampaignSettings, Checkpoint, Columns, HistoryRow, HypervolumeFn, RunError,
 };
 use crate::Problem;
+use haulride_io::FileError;
 use serde::{Deserialize, Serialize};
-use std::path::PathBuf;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// Where a campaign's files go and what they are labelled with.
@@ -32,17 +35,72 @@ pub struct CampaignFiles {
 }
 
 impl CampaignFiles {
-    /// Writes `pareto.csv`, `evaluations.csv`, `history.csv` and
-    /// `checkpoint.json` for the campaign as it stands.
-    pub fn write<P: Problem + ?Sized>(&self, c: &Campaign<'_, P>) -> Result<()> {
+    fn evaluations_path(&self) -> PathBuf {
+        self.dir.join("evaluations.csv")
+    }
+
+    /// Makes `evaluations.csv` hold exactly the rows the campaign has
+    /// archived: a fresh file with its header for a new campaign; for a
+    /// resumed one the header and the first `archive_rows` rows (rows
+    /// appended after the last checkpoint are dropped, they will be
+    /// evaluated again identically).
+    pub fn prepare_archive<P: Problem + ?Sized>(&self, c: &Campaign<'_, P>) -> Result<()> {
+        let path = self.evaluations_path();
+        std::fs::create_dir_all(&self.dir).map_err(|e| FileError::new(&self.dir, e))?;
+        if c.archive_rows == 0 {
+            return Ok(haulride_io::write_atomic(
+                &path,
+                evaluations_header(&self.columns).as_bytes(),
+            )?);
+        }
+        let text = std::fs::read_to_string(&path).map_err(|e| FileError::new(&path, e))?;
+        let keep = 1 + c.archive_rows;
+        let mut end = 0;
+        let mut lines = 0;
+        for (i, b) in text.bytes().enumerate() {
+            if b == b'\n' {
+                lines += 1;
+                if lines == keep {
+                    end = i + 1;
+                    break;
+                }
+            }
+        }
+        if lines < keep {
+            return Err(RunError::Checkpoint {
+                file: path.display().to_string(),
+                message: format!(
+                    "holds {} evaluations, but the checkpoint counts {}; the run cannot be resumed from these files",
+                    lines.saturating_sub(1),
+                    c.archive_rows
+                ),
+            });
+        }
+        if end < text.len() {
+            haulride_io::write_atomic(&path, &text.as_bytes()[..end])?;
+        }
+        Ok(())
+    }
+
+    /// Appends the campaign's pending evaluations to `evaluations.csv`,
+    /// then rewrites `pareto.csv`, `history.csv` and `checkpoint.json`
+    /// (in this order, so a checkpoint never counts rows the archive lacks).
+    pub fn write<P: Problem + ?Sized>(&self, c: &mut Campaign<'_, P>) -> Result<()> {
+        if !c.pending.is_empty() {
+            let path = self.evaluations_path();
+            let rows = evaluation_rows(&c.pending, &self.columns, self.failed_objective);
+            let mut file = std::fs::OpenOptions::new()
+                .append(true)
+                .open(&path)
+                .map_err(|e| FileError::new(&path, e))?;
+            file.write_all(rows.as_bytes())
+                .and_then(|()| file.sync_data())
+                .map_err(|e| FileError::new(&path, e))?;
+            c.archive_rows += c.pending.len();
+            c.pending.clear();
+        }
         let front = c.front();
         write_pareto_csv(&self.dir.join("pareto.csv"), &front, &self.columns)?;
-        write_evaluations_csv(
-            &self.dir.join("evaluations.csv"),
-            &c.archive,
-            &self.columns,
-            self.failed_objective,
-        )?;
         write_history_csv(&self.dir.join("history.csv"), &c.history)?;
         c.checkpoint(&self.problem, self.context.clone())
             .write(&self.dir.join("checkpoint.json"))
@@ -92,6 +150,7 @@ pub fn drive<P: Problem + ?Sized>(
 ) -> Result<Ending> {
     let gens = campaign.settings.gens;
     let t = Instant::now();
+    files.prepare_archive(campaign)?;
     files.write(campaign)?;
     let mut write_cost = t.elapsed().as_secs_f64();
     let mut last_write = Instant::now();
@@ -123,6 +182,10 @@ pub fn drive<P: Problem + ?Sized>(
 pub struct RunSummary {
     /// Problem name.
     pub problem: String,
+    /// The algorithm that produced the front (`nsga2`, `nsga3`); files
+    /// written before it was recorded read as `nsga2`.
+    #[serde(default = "nsga2_name")]
+    pub algorithm: String,
     /// Optimiser seed.
     pub seed: u64,
     /// Population size.
@@ -157,6 +220,7 @@ impl RunSummary {
         let last = campaign.history.last().expect("history");
         RunSummary {
             problem: files.problem.clone(),
+            algorithm: campaign.algorithm_name().to_string(),
             seed: campaign.settings.seed,
             pop: campaign.settings.pop,
             gens: campaign.settings.gens,
@@ -170,4 +234,47 @@ impl RunSummary {
             keypoints: None,
         }
     }
+}
+
+fn nsga2_name() -> String {
+    "nsga2".into()
+}
+
+/// Starts a campaign over a caller-provided `problem` and drives it to its
+/// end (or until `observer` says stop), writing its files into `files.dir`:
+/// the whole of `optimize` without the command line. Returns the campaign
+/// (its [`Campaign::front`] is the result) and how it ended.
+pub fn run_campaign<'p, P: Problem + ?Sized>(
+    problem: &'p P,
+    settings: CampaignSettings,
+    files: &CampaignFiles,
+    hypervolume: HypervolumeFn,
+    observer: &mut dyn CampaignObserver,
+) -> Result<(Campaign<'p, P>, Ending)> {
+    let mut campaign = Campaign::start(problem, settings, hypervolume)?;
+    let ending = drive(&mut campaign, files, observer)?;
+    Ok((campaign, ending))
+}
+
+/// Continues the campaign whose files are in `dir` (its `checkpoint.json`)
+/// over the same `problem`, as [`run_campaign`] does.
+pub fn resume_campaign<'p, P: Problem + ?Sized>(
+    problem: &'p P,
+    dir: &Path,
+    columns: Columns,
+    failed_objective: f64,
+    hypervolume: HypervolumeFn,
+    observer: &mut dyn CampaignObserver,
+) -> Result<(Campaign<'p, P>, Ending)> {
+    let checkpoint = Checkpoint::read(&dir.join("checkpoint.json"))?;
+    let files = CampaignFiles {
+        dir: dir.to_path_buf(),
+        problem: checkpoint.problem.clone(),
+        context: checkpoint.context.clone(),
+        columns,
+        failed_objective,
+    };
+    let mut campaign = Campaign::resume(problem, checkpoint, hypervolume)?;
+    let ending = drive(&mut campaign, &files, observer)?;
+    Ok((campaign, ending))
 }

@@ -57,24 +57,24 @@ pub fn write_pareto_csv(path: &Path, front: &ParetoFront, cols: &Columns) -> Res
     Ok(haulride_io::write_atomic(path, s.as_bytes())?)
 }
 
-/// `evaluations.csv`: every design evaluated, with its generation, its
-/// violation and whether it is feasible. Objectives of designs that could
-/// not be simulated are left empty.
-pub fn write_evaluations_csv(
-    path: &Path,
-    archive: &[ArchiveRow],
-    cols: &Columns,
-    failed_objective: f64,
-) -> Result<()> {
-    let mut s = String::with_capacity(archive.len() * 160);
+/// The header line of `evaluations.csv` (with its newline).
+pub fn evaluations_header(cols: &Columns) -> String {
     let mut header: Vec<&str> = vec!["generation"];
     header.extend(cols.x.iter().map(String::as_str));
     header.extend(cols.f.iter().map(String::as_str));
     header.extend(cols.extras.iter().map(String::as_str));
     header.push("violation");
     header.push("feasible");
-    let _ = writeln!(s, "{}", header.join(","));
-    for r in archive {
+    format!("{}\n", header.join(","))
+}
+
+/// Data lines of `evaluations.csv` for `rows`: generation, variables,
+/// objectives, extras, violation and whether it is feasible. Objectives and
+/// extras of designs that could not be simulated (an objective at or above
+/// `failed_objective`) are left empty.
+pub fn evaluation_rows(rows: &[ArchiveRow], cols: &Columns, failed_objective: f64) -> String {
+    let mut s = String::with_capacity(rows.len() * 160);
+    for r in rows {
         let e = &r.individual.evaluation;
         let failed = e.objectives.iter().any(|&v| v >= failed_objective);
         let mut row: Vec<String> = vec![r.generation.to_string()];
@@ -94,6 +94,19 @@ pub fn write_evaluations_csv(
         });
         let _ = writeln!(s, "{}", row.join(","));
     }
+    s
+}
+
+/// `evaluations.csv` written whole (header and `archive`), atomically.
+/// Campaigns append to it instead ([`super::CampaignFiles::write`]).
+pub fn write_evaluations_csv(
+    path: &Path,
+    archive: &[ArchiveRow],
+    cols: &Columns,
+    failed_objective: f64,
+) -> Result<()> {
+    let mut s = evaluations_header(cols);
+    s.push_str(&evaluation_rows(archive, cols, failed_objective));
     Ok(haulride_io::write_atomic(path, s.as_bytes())?)
 }
 

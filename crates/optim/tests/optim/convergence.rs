@@ -33,7 +33,7 @@
 use std::ops::ControlFlow;
 
 use haulride_optim::problems::by_name;
-use haulride_optim::{self as optim, igd, Nsga2Config, Nsga2State};
+use haulride_optim::{igd, minimize, Nsga2, Nsga2Config, Nsga2State, PopulationState, Termination};
 
 struct Outcome {
     initial_igd: f64,
@@ -48,13 +48,14 @@ fn runs(name: &str, n_gen: usize) -> (Vec<Vec<f64>>, Vec<Outcome>) {
         .map(|seed| {
             let config = Nsga2Config {
                 pop_size: 100,
-                n_gen,
                 seed,
                 ..Default::default()
             };
+            let algorithm = Nsga2::new(config).unwrap();
             let mut initial_igd = f64::NAN;
-            let state = optim::run(&*problem, &config, |state, record| {
-                if record.generation == 0 {
+            let termination = Termination::generations(n_gen + 1);
+            let state = minimize(&algorithm, &*problem, &termination, |state, record| {
+                if record.generation == 1 {
                     let pf = state.pareto_front();
                     initial_igd = if pf.is_empty() {
                         f64::INFINITY

@@ -180,3 +180,79 @@ fn normalised_frame_hypervolume_is_scale_free() {
         "{direct} vs {through_frame}"
     );
 }
+
+/// Random three-objective sets: points near the simplex `f1 + f2 + f3 = 1`
+/// (mostly mutually non-dominated), some dominated, some duplicated, some
+/// sharing coordinates; and integer grids with many ties.
+fn random_3d_set(n: usize, rng: &mut Rng, integer: bool) -> Vec<Vec<f64>> {
+    let mut pts: Vec<Vec<f64>> = (0..n)
+        .map(|_| {
+            if integer {
+                (0..3).map(|_| rng.below(6) as f64).collect()
+            } else {
+                let a = rng.next_f64();
+                let b = rng.next_f64() * (1.0 - a);
+                let lift = rng.next_f64() * 0.2;
+                vec![a + lift, b + lift, 1.0 - a - b + lift]
+            }
+        })
+        .collect();
+    if n > 3 {
+        let copy = pts[1].clone();
+        pts.push(copy);
+        let mut shared = pts[2].clone();
+        shared[0] = pts[0][0];
+        pts.push(shared);
+    }
+    pts
+}
+
+#[test]
+fn sweep_3d_equals_the_quadratic_sweep_and_the_grid() {
+    use haulride_optim::indicators::hypervolume::{sweep_3d, sweep_3d_quadratic};
+    let mut rng = Rng::new(99);
+    for trial in 0..300 {
+        let integer = trial % 3 == 0;
+        let n = 1 + rng.below(if trial < 100 { 12 } else { 300 });
+        let pts = random_3d_set(n, &mut rng, integer);
+        let reference = if integer {
+            vec![6.0; 3]
+        } else {
+            vec![1.5, 1.4, 1.3]
+        };
+        let inside: Vec<&[f64]> = pts
+            .iter()
+            .map(|p| p.as_slice())
+            .filter(|p| p.iter().zip(&reference).all(|(a, r)| a < r))
+            .collect();
+        let fast = sweep_3d(inside.clone(), &reference);
+        let slow = sweep_3d_quadratic(inside, &reference);
+        assert!(
+            (fast - slow).abs() <= 1e-12 * slow.abs().max(1.0),
+            "trial {trial}: {fast} vs {slow}"
+        );
+        assert_eq!(hypervolume(&pts, &reference).unwrap(), fast);
+        if n <= 12 {
+            let grid = grid_hypervolume(&pts, &reference);
+            assert!(
+                (fast - grid).abs() <= 1e-12 * grid.max(1.0),
+                "trial {trial}: {fast} vs grid {grid}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sweep_3d_hand_made_fronts() {
+    use haulride_optim::indicators::hypervolume::sweep_3d;
+    // A staircase of three points seen in f3 order, one of which removes
+    // two earlier steps at once: at f3 = 0..1 only (1, 3) and (3, 1)
+    // (area 4*1 ... in [.., 4]^2: 3*1 + 1*3 - 1*1 = 5, hand-computed),
+    // from f3 = 1 the point (0.5, 0.5) dominates both (area 3.5^2 = 12.25).
+    let pts: Vec<&[f64]> = vec![&[1.0, 3.0, 0.0], &[3.0, 1.0, 0.0], &[0.5, 0.5, 1.0]];
+    let v = sweep_3d(pts, &[4.0, 4.0, 3.0]);
+    assert_eq!(v, 5.0 * 1.0 + 12.25 * 2.0);
+    // Equal f1: the lower f2 replaces the higher step.
+    let pts: Vec<&[f64]> = vec![&[1.0, 2.0, 0.0], &[1.0, 1.0, 1.0]];
+    assert_eq!(sweep_3d(pts, &[2.0, 3.0, 2.0]), 1.0 * 1.0 + 2.0 * 1.0);
+}

@@ -5,3 +5,4 @@
 mod convergence;
 mod indicators;
 mod nsga2;
+mod nsga3;

@@ -5,7 +5,8 @@ use std::ops::ControlFlow;
 
 use haulride_optim::problems::{by_name, Osy, Zdt, ZdtKind};
 use haulride_optim::{
-    self as optim, Evaluation, Nsga2, Nsga2Config, Nsga2State, OptimError, Problem,
+    minimize, Algorithm, Evaluation, GenerationRecord, Nsga2, Nsga2Config, Nsga2State, OptimError,
+    PopulationState, Problem, Termination,
 };
 
 /// Every float of the population (x, objectives, violation, extras, crowding)
@@ -36,13 +37,32 @@ fn assert_same_bits(a: &Nsga2State, b: &Nsga2State, what: &str) {
     }
 }
 
-fn config(pop_size: usize, n_gen: usize, seed: u64) -> Nsga2Config {
+fn config(pop_size: usize, seed: u64) -> Nsga2Config {
     Nsga2Config {
         pop_size,
-        n_gen,
         seed,
         ..Default::default()
     }
+}
+
+/// NSGA-II for `gens` generations (the initial population counted).
+fn run<P, F>(
+    problem: &P,
+    pop_size: usize,
+    gens: usize,
+    seed: u64,
+    observer: F,
+) -> Result<Nsga2State, OptimError>
+where
+    P: Problem + ?Sized,
+    F: FnMut(&Nsga2State, &GenerationRecord) -> ControlFlow<()>,
+{
+    minimize(
+        &Nsga2::new(config(pop_size, seed))?,
+        problem,
+        &Termination::generations(gens),
+        observer,
+    )
 }
 
 #[test]
@@ -50,7 +70,7 @@ fn resume_from_json_continues_bitwise() -> Result<(), Box<dyn std::error::Error>
     // OSY has constraints and extras; ZDT1 is unconstrained.
     let problems: [&dyn Problem; 2] = [&Osy, &Zdt::new(ZdtKind::Zdt1)];
     for problem in problems {
-        let algorithm = Nsga2::new(config(40, 10, 17))?;
+        let algorithm = Nsga2::new(config(40, 17))?;
         let mut straight = algorithm.init(problem)?;
         for _ in 0..10 {
             algorithm.step(problem, &mut straight)?;
@@ -71,7 +91,7 @@ fn resume_from_json_continues_bitwise() -> Result<(), Box<dyn std::error::Error>
             algorithm.step(problem, &mut resumed)?;
         }
 
-        assert_eq!(resumed.generation, 10);
+        assert_eq!(resumed.generation, 11);
         assert_eq!(resumed.n_evaluations, 40 * 11);
         assert_eq!(resumed.rng, straight.rng);
         assert_same_bits(&resumed, &straight, "resumed vs straight");
@@ -91,11 +111,7 @@ fn thread_count_does_not_change_the_result() -> Result<(), Box<dyn std::error::E
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads)
                 .build()?;
-            Ok(pool.install(|| {
-                optim::run(&*problem, &config(60, 30, 5), |_, _| {
-                    ControlFlow::Continue(())
-                })
-            })?)
+            Ok(pool.install(|| run(&*problem, 60, 31, 5, |_, _| ControlFlow::Continue(())))?)
         };
         let one = run_on(1)?;
         let two = run_on(2)?;
@@ -105,9 +121,7 @@ fn thread_count_does_not_change_the_result() -> Result<(), Box<dyn std::error::E
         assert!(!f1.is_empty());
         assert_eq!(f1, f2);
         // A different seed gives a different run (the comparison can fail).
-        let other = optim::run(&*problem, &config(60, 30, 6), |_, _| {
-            ControlFlow::Continue(())
-        })?;
+        let other = run(&*problem, 60, 31, 6, |_, _| ControlFlow::Continue(()))?;
         assert_ne!(bits(&one), bits(&other));
     }
     Ok(())
@@ -118,10 +132,10 @@ fn observer_sees_every_evaluation_and_can_stop() -> Result<(), Box<dyn std::erro
     let problem = by_name("osy").unwrap();
     let mut generations = Vec::new();
     let mut logged = 0;
-    let state = optim::run(&*problem, &config(7, 6, 3), |state, record| {
+    let state = run(&*problem, 7, 7, 3, |state, record| {
         generations.push(record.generation);
         logged += record.offspring.len();
-        assert_eq!(record.n_evaluations, 7 * (record.generation + 1));
+        assert_eq!(record.n_evaluations, 7 * record.generation);
         assert_eq!(record.n_evaluations, state.n_evaluations);
         assert!(record.first_front_size >= 1 && record.first_front_size <= 7);
         assert!((0.0..=1.0).contains(&record.feasible_fraction));
@@ -132,25 +146,29 @@ fn observer_sees_every_evaluation_and_can_stop() -> Result<(), Box<dyn std::erro
             .all(|i| i.evaluation.extras.len() == 6));
         ControlFlow::Continue(())
     })?;
-    assert_eq!(generations, (0..=6).collect::<Vec<_>>());
+    assert_eq!(generations, (1..=7).collect::<Vec<_>>());
     assert_eq!(logged, state.n_evaluations);
     assert_eq!(state.population.len(), 7); // odd population size works
 
     let mut calls = 0;
-    let stopped = optim::run(&*problem, &config(8, 50, 3), |_, record| {
+    let stopped = run(&*problem, 8, 51, 3, |_, record| {
         calls += 1;
-        if record.generation == 2 {
+        if record.generation == 3 {
             ControlFlow::Break(())
         } else {
             ControlFlow::Continue(())
         }
     })?;
-    assert_eq!((calls, stopped.generation), (3, 2));
-    // The stopped run resumes to the end.
-    let algorithm = Nsga2::new(config(8, 4, 3))?;
-    let finished = algorithm.resume(&*problem, stopped, |_, _| ControlFlow::Continue(()))?;
-    assert!(algorithm.is_finished(&finished));
+    assert_eq!((calls, stopped.generation), (3, 3));
+    // The stopped run continues to the end of a termination criterion.
+    let algorithm = Nsga2::new(config(8, 3))?;
+    let termination = Termination::generations(4);
+    let mut finished = stopped;
+    while !termination.is_met(finished.generation(), finished.n_evaluations(), 0.0) {
+        algorithm.step(&*problem, &mut finished)?;
+    }
     assert_eq!(finished.generation, 4);
+    assert_eq!(finished.n_evaluations, 8 * 4);
     Ok(())
 }
 
@@ -186,7 +204,7 @@ impl Problem for Faulty {
 
 #[test]
 fn bad_configuration_problem_and_state_are_reported() -> Result<(), Box<dyn std::error::Error>> {
-    let err = Nsga2::new(config(2, 10, 1)).unwrap_err();
+    let err = Nsga2::new(config(2, 1)).unwrap_err();
     assert!(matches!(
         err,
         OptimError::InvalidConfig {
@@ -200,7 +218,7 @@ fn bad_configuration_problem_and_state_are_reported() -> Result<(), Box<dyn std:
         "{err}"
     );
 
-    let algorithm = Nsga2::new(config(10, 3, 1))?;
+    let algorithm = Nsga2::new(config(10, 1))?;
     let inverted = Faulty {
         bounds: vec![(0.0, 1.0), (2.0, 1.0)],
         nan_after: 1,
@@ -232,7 +250,7 @@ fn bad_configuration_problem_and_state_are_reported() -> Result<(), Box<dyn std:
     assert_eq!(state, before);
 
     // A state from another configuration or problem is rejected.
-    let other = Nsga2::new(config(12, 3, 1))?;
+    let other = Nsga2::new(config(12, 1))?;
     let err = other.step(&good, &mut state).unwrap_err();
     assert!(matches!(err, OptimError::StateMismatch { .. }), "{err}");
     let wider = Faulty {
