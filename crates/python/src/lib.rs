@@ -8,6 +8,7 @@
 
 mod evaluate;
 mod optimize;
+mod options;
 mod simulate;
 
 use evaluate::{evaluate_over_seeds, evaluators, pool, with_threads};
@@ -88,11 +89,7 @@ pub(crate) fn outcomes_dict<'py>(
 
 /// Parses the cabin objective.
 pub(crate) fn cabin(text: &str) -> PyResult<CabinObjective> {
-    CabinObjective::parse(text).map_err(|_| {
-        value_err(format!(
-            "cabin_objective = {text:?} must be \"unweighted\" (the paper's RMS at the cabin CG) or \"weighted\" (ISO 2631-1 Wk at the seat)"
-        ))
-    })
+    options::cabin_objective(text)
 }
 
 /// Checks the road seeds: at least one, no repeats.

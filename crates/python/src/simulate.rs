@@ -6,8 +6,7 @@ use crate::{py_err, truck_source, value_err};
 use haulride::comfort::{ComfortError, ExposureSettings, Weighting};
 use haulride::error::Error;
 use haulride::input::design::Design;
-use haulride::input::load::LoadCase;
-use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
+use haulride::input::manoeuvre::DrivingProfile;
 use haulride::model::{DOF_NAMES, N_DOF, STRUT_NAMES, TYRE_NAMES};
 use haulride::road::source::{analyse, RoadSource};
 use haulride::road::Iso8608Class;
@@ -99,7 +98,7 @@ pub fn simulate<'py>(
         }
         None => base,
     };
-    let load = LoadCase::parse(load).map_err(py_err)?;
+    let load = crate::options::load_case(load)?;
     let speed = positive("speed_kmh", speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("duration_s", duration_s, 1e5, "s")?;
     let dt = positive("dt", dt, 0.01, "s")?;
@@ -127,7 +126,7 @@ pub fn simulate<'py>(
             )))
         }
     };
-    let manoeuvres = Manoeuvres::parse(manoeuvres).map_err(py_err)?;
+    let manoeuvres = crate::options::manoeuvres(manoeuvres)?;
     let source = road_source(road_class, gd0_m3, road_file, road_seed)?;
     let (series, summary_json) = py
         .allow_threads(|| -> haulride::error::Result<_> {
