@@ -81,6 +81,20 @@ pub enum ComfortError {
         requirement: &'static str,
     },
 
+    /// Three axis records of different lengths.
+    #[error(
+        "the three axis records differ in length (x {x}, y {y}, z {z} samples): they must be \
+         sampled together"
+    )]
+    UnequalAxes {
+        /// Samples of x.
+        x: usize,
+        /// Samples of y.
+        y: usize,
+        /// Samples of z.
+        z: usize,
+    },
+
     /// The log file could not be read.
     #[error("cannot read log file '{path}': {reason}")]
     LogRead {

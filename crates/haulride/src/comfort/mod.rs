@@ -7,6 +7,12 @@
 //! [`WbvSummary`]. [`evaluate`] runs the whole chain; [`read_log`] reads a
 //! measured CSV log to feed it.
 //!
+//! Beyond one axis: [`evaluate_triaxial`] (x, y, z seat axes, `Wd`, `Wd`,
+//! `Wk`, vector sum `a_v` and combined VDV, 8.2.3), [`motion_sickness`]
+//! (`Wf`, `MSDV_z` and the percentage who may vomit, Annex D) and
+//! [`spinal_dose_vertical`] (the ISO 2631-5:2004 dose chain; see [`spine`]
+//! for which parts and why).
+//!
 //! # Weightings
 //!
 //! [`Weighting`] holds the analog definitions of Annex A with the
@@ -85,7 +91,10 @@ pub mod filter;
 pub mod health;
 pub mod log;
 pub mod metrics;
+pub mod sickness;
+pub mod spine;
 pub mod summary;
+pub mod triaxial;
 pub mod weighting;
 
 pub use error::ComfortError;
@@ -93,5 +102,8 @@ pub use filter::WeightingFilter;
 pub use health::{CautionZone, EuAssessment, ExposureSettings, HealthAssessment};
 pub use log::{read_log, TimeBase};
 pub use metrics::VibrationMetrics;
+pub use sickness::{motion_sickness, MotionSickness};
+pub use spine::{spinal_dose_vertical, LifetimeExposure, SpinalDose};
 pub use summary::{evaluate, WbvSummary};
+pub use triaxial::{evaluate_triaxial, Axis, TriaxialEvaluation};
 pub use weighting::Weighting;

@@ -73,6 +73,29 @@ pub struct WbvSummary {
     pub warnings: Vec<String>,
 }
 
+/// Checks a record for evaluation: a finite rate above zero, finite
+/// samples, at least [`MIN_EVALUATION_SAMPLES`] samples and
+/// [`MIN_EVALUATION_S`] seconds.
+pub fn check_record(signal: &[f64], fs_hz: f64) -> Result<(), ComfortError> {
+    if !(fs_hz.is_finite() && fs_hz > 0.0) {
+        return Err(ComfortError::InvalidSampleRate { fs_hz });
+    }
+    if let Some((index, &value)) = signal.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(ComfortError::NonFiniteSample { index, value });
+    }
+    let duration_s = signal.len() as f64 / fs_hz;
+    if signal.len() < MIN_EVALUATION_SAMPLES || duration_s < MIN_EVALUATION_S {
+        return Err(ComfortError::SignalTooShort {
+            samples: signal.len(),
+            fs_hz,
+            duration_s,
+            min_samples: MIN_EVALUATION_SAMPLES,
+            min_duration_s: MIN_EVALUATION_S,
+        });
+    }
+    Ok(())
+}
+
 /// Weights `signal` (acceleration sampled at `fs_hz`) with `weighting` and
 /// evaluates it: ISO 2631-1 Section 6 magnitudes, Annex B health guidance
 /// and the EU `A(8)`.
@@ -91,23 +114,9 @@ pub fn evaluate(
     weighting: Weighting,
     settings: &ExposureSettings,
 ) -> Result<WbvSummary, ComfortError> {
-    if !(fs_hz.is_finite() && fs_hz > 0.0) {
-        return Err(ComfortError::InvalidSampleRate { fs_hz });
-    }
     settings.validate()?;
-    if let Some((index, &value)) = signal.iter().enumerate().find(|(_, v)| !v.is_finite()) {
-        return Err(ComfortError::NonFiniteSample { index, value });
-    }
+    check_record(signal, fs_hz)?;
     let duration_s = signal.len() as f64 / fs_hz;
-    if signal.len() < MIN_EVALUATION_SAMPLES || duration_s < MIN_EVALUATION_S {
-        return Err(ComfortError::SignalTooShort {
-            samples: signal.len(),
-            fs_hz,
-            duration_s,
-            min_samples: MIN_EVALUATION_SAMPLES,
-            min_duration_s: MIN_EVALUATION_S,
-        });
-    }
     let filter = WeightingFilter::new(weighting, fs_hz)?;
     let mut warnings = Vec::new();
 

@@ -3,6 +3,7 @@
 //! One test binary for the subject; each file is one part of it.
 
 mod evaluate;
+mod exposure;
 mod filter_accuracy;
 mod log;
 mod weighting_tables;
