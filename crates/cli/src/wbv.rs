@@ -1,7 +1,12 @@
 //! `haulride wbv`: ISO 2631-1 evaluation of a measured acceleration log.
 
 use crate::common::{positive, print_json, WbvArgs};
-use haulride::comfort::{evaluate, read_log, ComfortError, TimeBase, WbvSummary, Weighting};
+use haulride::comfort::triaxial::K_HEALTH;
+use haulride::comfort::{
+    evaluate, evaluate_triaxial, motion_sickness, read_log, spinal_dose_vertical, ComfortError,
+    LifetimeExposure, MotionSickness, SpinalDose, TimeBase, TriaxialEvaluation, WbvSummary,
+    Weighting,
+};
 use haulride::error::{Error, Result};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -22,8 +27,14 @@ pub struct Args {
     #[arg(long, value_name = "FILE.csv")]
     input: PathBuf,
     /// Column holding the acceleration (m/s^2; rad/s^2 for we).
-    #[arg(long, value_name = "NAME")]
-    column: String,
+    #[arg(long, value_name = "NAME", required_unless_present = "columns")]
+    column: Option<String>,
+    /// Three columns X,Y,Z (fore-aft, lateral, vertical, m/s^2) of a
+    /// three-axis seat log: weighted Wd, Wd, Wk with k = 1.4, 1.4, 1, with
+    /// the vector sum a_v, the combined VDV and the dominant axis
+    /// (ISO 2631-1, 7.2.3 and 8.2.3); MSDV and the ISO 2631-5 dose on Z.
+    #[arg(long, value_name = "X,Y,Z", conflicts_with_all = ["column", "weighting"])]
+    columns: Option<String>,
     /// Column holding the time (s); its steps give the sampling rate and
     /// are checked for order and gaps. Default: t_s.
     #[arg(long, value_name = "NAME", conflicts_with = "fs")]
@@ -49,9 +60,69 @@ struct Report<'a> {
     samples: usize,
     #[serde(flatten)]
     summary: &'a WbvSummary,
+    /// `Wf` motion sickness (ISO 2631-1 Annex D), with `--weighting wf`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    msdv_mps1_5: Option<f64>,
+    /// Percentage who may vomit, `K_m MSDV` (`K_m = 1/3`), with wf.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    vomiting_percent: Option<f64>,
+    /// The whole Annex D evaluation, with wf.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    motion_sickness: Option<&'a MotionSickness>,
+    /// ISO 2631-5:2004 dose chain on the column, with wk.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spinal_dose: Option<&'a SpinalDose>,
+}
+
+/// JSON of a three-axis evaluation.
+#[derive(Serialize)]
+struct TriaxialReport<'a> {
+    haulride_version: &'static str,
+    input: String,
+    /// The columns read as x, y, z.
+    columns: [&'a str; 3],
+    time_column: Option<&'a str>,
+    samples: usize,
+    fs_hz: f64,
+    duration_s: f64,
+    /// Axis factors k_x, k_y, k_z.
+    k: [f64; 3],
+    /// Vector sum (m/s^2), ISO 2631-1 8.2.3.
+    a_v_mps2: f64,
+    /// Combined VDV (m/s^1.75).
+    vdv_mps1_75: f64,
+    /// Per-axis weighted r.m.s. (m/s^2).
+    a_wx_mps2: f64,
+    a_wy_mps2: f64,
+    a_wz_mps2: f64,
+    /// Per-axis VDV (m/s^1.75), without k.
+    vdv_x_mps1_75: f64,
+    vdv_y_mps1_75: f64,
+    vdv_z_mps1_75: f64,
+    /// The axis with the largest k a_w.
+    dominant_axis: &'static str,
+    dominant_k_a_w_mps2: f64,
+    /// Annex B zone of the dominant axis and the hours to its limits.
+    zone: &'a str,
+    hours_to_enter_zone: Option<f64>,
+    hours_to_leave_zone: Option<f64>,
+    /// Wf on the z column (ISO 2631-1 Annex D).
+    msdv_mps1_5: f64,
+    vomiting_percent: f64,
+    motion_sickness: &'a MotionSickness,
+    /// ISO 2631-5:2004 dose chain on the z column.
+    spinal_dose: &'a SpinalDose,
+    /// Each axis's full evaluation.
+    x: &'a WbvSummary,
+    y: &'a WbvSummary,
+    z: &'a WbvSummary,
 }
 
 pub fn run(a: Args) -> Result<()> {
+    if let Some(cols) = &a.columns {
+        return run_triaxial(&a, cols);
+    }
+    let column = a.column.clone().unwrap_or_default();
     // Horizontal seat axes count 1.4 times in the health evaluation.
     let k = if a.wbv.weighting == Weighting::Wd {
         K_HORIZONTAL
@@ -68,7 +139,73 @@ pub fn run(a: Args) -> Result<()> {
         TimeBase::Column(t) => Some(t.as_str()),
         TimeBase::SampleRate(_) => None,
     };
-    let (signal, fs) = read_log(&a.input, &a.column, time.clone()).map_err(|e| match e {
+    let (signal, fs) = read_column(&a, &column, &time)?;
+    let summary = evaluate(&signal, fs, weighting, &exposure)?;
+    let sickness = match weighting {
+        Weighting::Wf => Some(motion_sickness(&signal, fs, exposure.daily_exposure_h)?),
+        _ => None,
+    };
+    let spine = match weighting {
+        Weighting::Wk => Some(spinal_dose_vertical(
+            &signal,
+            fs,
+            exposure.daily_exposure_h,
+            &LifetimeExposure::default(),
+        )?),
+        _ => None,
+    };
+    let input = a.input.display().to_string();
+    if a.json {
+        return print_json(&Report {
+            haulride_version: env!("CARGO_PKG_VERSION"),
+            input,
+            column: &column,
+            time_column,
+            samples: signal.len(),
+            summary: &summary,
+            msdv_mps1_5: sickness.as_ref().map(|m| m.msdv_mps1_5),
+            vomiting_percent: sickness.as_ref().map(|m| m.vomiting_percent),
+            motion_sickness: sickness.as_ref(),
+            spinal_dose: spine.as_ref(),
+        });
+    }
+    let rate = match time_column {
+        Some(t) => format!("from time column '{t}'"),
+        None => "as given by --fs".to_string(),
+    };
+    println!(
+        "haulride wbv: {input}, column '{column}', {} samples at {fs:.3} Hz ({rate})",
+        signal.len()
+    );
+    println!();
+    print!("{}", summary.to_table());
+    if let Some(m) = &sickness {
+        println!();
+        print!("{}", sickness_table(m));
+    }
+    if let Some(d) = &spine {
+        println!();
+        print!("{}", spine_table(d));
+    }
+    Ok(())
+}
+
+/// The time base of the options.
+fn time_base(a: &Args) -> Result<TimeBase> {
+    Ok(match (&a.time_column, a.fs) {
+        (_, Some(fs)) => TimeBase::SampleRate(positive("--fs", fs, 1e6, "Hz")?),
+        (Some(t), None) => TimeBase::Column(t.clone()),
+        (None, None) => TimeBase::Column(DEFAULT_TIME_COLUMN.to_string()),
+    })
+}
+
+/// Reads one column, explaining a missing default time column.
+fn read_column(a: &Args, column: &str, time: &TimeBase) -> Result<(Vec<f64>, f64)> {
+    let time_column = match time {
+        TimeBase::Column(t) => Some(t.as_str()),
+        TimeBase::SampleRate(_) => None,
+    };
+    read_log(&a.input, column, time.clone()).map_err(|e| match e {
         // The default time column was not there: say how to name another.
         ComfortError::LogNoColumn { ref column, .. }
             if a.time_column.is_none() && time_column == Some(column.as_str()) =>
@@ -79,29 +216,148 @@ pub fn run(a: Args) -> Result<()> {
             ))
         }
         e => Error::Comfort(e),
-    })?;
-    let summary = evaluate(&signal, fs, weighting, &exposure)?;
+    })
+}
+
+fn sickness_table(m: &MotionSickness) -> String {
+    let mut out = format!(
+        "ISO 2631-1 Annex D motion sickness (Wf)\n  Wf r.m.s. a_wf                  {:.4} m/s^2\n  \
+         MSDV_z of the record            {:.3} m/s^1.5\n  MSDV_z over {:.2} h             {:.3} \
+         m/s^1.5\n  may vomit (K_m = 1/3), record   {:.2} %\n  may vomit, over the exposure    \
+         {:.2} %\n",
+        m.a_wf_mps2,
+        m.msdv_mps1_5,
+        m.exposure_h,
+        m.msdv_exposure_mps1_5,
+        m.vomiting_percent,
+        m.vomiting_percent_exposure
+    );
+    for w in &m.warnings {
+        out.push_str(&format!("  - {w}\n"));
+    }
+    out
+}
+
+fn spine_table(d: &SpinalDose) -> String {
+    let mut out = format!(
+        "ISO 2631-5 repeated shocks, vertical: {}\n  positive peaks                  {}\n  \
+         largest peak                    {:.3} m/s^2\n  D_z (record)                    {:.3} \
+         m/s^2\n  D_zd over {:.2} h               {:.3} m/s^2\n  S_ed = 0.032 D_zd               \
+         {:.3} MPa ({} probability)\n  R ({} d/yr, {} yr from age {})   {:.3} ({} probability)\n",
+        d.method,
+        d.peaks,
+        d.max_peak_mps2,
+        d.d_z_mps2,
+        d.exposure_h,
+        d.d_zd_mps2,
+        d.s_ed_mpa,
+        d.s_ed_probability,
+        d.lifetime.days_per_year,
+        d.lifetime.years,
+        d.lifetime.start_age_years,
+        d.r_factor,
+        d.r_probability
+    );
+    for w in &d.warnings {
+        out.push_str(&format!("  - {w}\n"));
+    }
+    out
+}
+
+fn run_triaxial(a: &Args, cols: &str) -> Result<()> {
+    let names: Vec<&str> = cols.split(',').map(str::trim).collect();
+    if names.len() != 3 || names.iter().any(|n| n.is_empty()) {
+        return Err(Error::invalid(
+            "command line",
+            "--columns",
+            cols,
+            "must name three columns X,Y,Z (fore-aft, lateral, vertical), comma-separated",
+        ));
+    }
+    let (_, exposure) = a.wbv.settings(1.0)?;
+    let time = time_base(a)?;
+    let time_column = match &time {
+        TimeBase::Column(t) => Some(t.as_str()),
+        TimeBase::SampleRate(_) => None,
+    };
+    let (x, fs) = read_column(a, names[0], &time)?;
+    let (y, _) = read_column(a, names[1], &time)?;
+    let (z, _) = read_column(a, names[2], &time)?;
+    let e: TriaxialEvaluation = evaluate_triaxial(&x, &y, &z, fs, K_HEALTH, &exposure)?;
+    let sickness = motion_sickness(&z, fs, exposure.daily_exposure_h)?;
+    let spine = spinal_dose_vertical(
+        &z,
+        fs,
+        exposure.daily_exposure_h,
+        &LifetimeExposure::default(),
+    )?;
     let input = a.input.display().to_string();
+    let h = e.health();
     if a.json {
-        return print_json(&Report {
+        return print_json(&TriaxialReport {
             haulride_version: env!("CARGO_PKG_VERSION"),
             input,
-            column: &a.column,
+            columns: [names[0], names[1], names[2]],
             time_column,
-            samples: signal.len(),
-            summary: &summary,
+            samples: z.len(),
+            fs_hz: fs,
+            duration_s: e.axes[2].duration_s,
+            k: e.k,
+            a_v_mps2: e.a_v_mps2,
+            vdv_mps1_75: e.vdv_mps1_75,
+            a_wx_mps2: e.axes[0].a_w_mps2,
+            a_wy_mps2: e.axes[1].a_w_mps2,
+            a_wz_mps2: e.axes[2].a_w_mps2,
+            vdv_x_mps1_75: e.axes[0].vdv_mps175,
+            vdv_y_mps1_75: e.axes[1].vdv_mps175,
+            vdv_z_mps1_75: e.axes[2].vdv_mps175,
+            dominant_axis: e.dominant_axis.name(),
+            dominant_k_a_w_mps2: e.dominant_k_a_w_mps2,
+            zone: &h.zone,
+            hours_to_enter_zone: h.hours_to_enter_zone,
+            hours_to_leave_zone: h.hours_to_leave_zone,
+            msdv_mps1_5: sickness.msdv_mps1_5,
+            vomiting_percent: sickness.vomiting_percent,
+            motion_sickness: &sickness,
+            spinal_dose: &spine,
+            x: &e.axes[0],
+            y: &e.axes[1],
+            z: &e.axes[2],
         });
     }
-    let rate = match time_column {
-        Some(t) => format!("from time column '{t}'"),
-        None => "as given by --fs".to_string(),
-    };
     println!(
-        "haulride wbv: {input}, column '{}', {} samples at {fs:.3} Hz ({rate})",
-        a.column,
-        signal.len()
+        "haulride wbv: {input}, columns x '{}', y '{}', z '{}', {} samples at {fs:.3} Hz",
+        names[0],
+        names[1],
+        names[2],
+        z.len()
     );
     println!();
-    print!("{}", summary.to_table());
+    println!("ISO 2631-1 three-axis seat evaluation (Wd, Wd, Wk; k = 1.4, 1.4, 1)");
+    for (i, ax) in ["x (fore-aft)", "y (lateral)", "z (vertical)"]
+        .iter()
+        .enumerate()
+    {
+        println!(
+            "  {ax:<13} a_w {:.4} m/s^2  k a_w {:.4} m/s^2  VDV {:.4} m/s^1.75",
+            e.axes[i].a_w_mps2,
+            e.k[i] * e.axes[i].a_w_mps2,
+            e.axes[i].vdv_mps175
+        );
+    }
+    println!("  vector sum a_v           {:.4} m/s^2", e.a_v_mps2);
+    println!("  combined VDV             {:.4} m/s^1.75", e.vdv_mps1_75);
+    println!(
+        "  dominant axis            {} (k a_w = {:.4} m/s^2)",
+        e.dominant_axis.describe(),
+        e.dominant_k_a_w_mps2
+    );
+    println!();
+    println!("health guidance on the dominant axis (ISO 2631-1, 7.2.3):");
+    print!("{}", h.to_table());
+    println!();
+    print!("{}", sickness_table(&sickness));
+    println!();
+    print!("{}", spine_table(&spine));
     Ok(())
 }

@@ -1,0 +1,97 @@
+//! The driver's exposure on the command line: `wbv --columns` (three-axis
+//! seat logs), `wbv --weighting wf` (motion sickness), `road` IRI and
+//! `sweep`.
+
+use std::f64::consts::PI;
+use std::fmt::Write as _;
+
+use haulride::comfort::Weighting;
+
+use crate::common::haulride;
+
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = haulride(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("{args:?}: {e}\n{out}"))
+}
+
+fn num(v: &serde_json::Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("`{key}` is not a number in {v}"))
+}
+
+#[test]
+fn wbv_three_axis_log_reports_a_v_vdv_and_the_dominant_axis() {
+    let dir = crate::common::empty_dir("cli-exposure-3axis");
+    let path = dir.join("seat.csv");
+    let fs = 500.0;
+    let (ax, ay, az) = ((0.6, 1.5), (0.3, 0.8), (1.0, 6.3));
+    let mut text = String::from("t_s,ax,ay,az\n");
+    for i in 0..(60.0 * fs) as usize {
+        let t = i as f64 / fs;
+        let s = |(a, f): (f64, f64)| a * (2.0 * PI * f * t).sin();
+        let _ = writeln!(text, "{t},{},{},{}", s(ax), s(ay), s(az));
+    }
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap();
+    let v = json(&["wbv", "--input", p, "--columns", "ax,ay,az", "--json"]);
+    let aw = |(a, f): (f64, f64), w: Weighting| a / 2f64.sqrt() * w.analog_magnitude(f);
+    let (wx, wy, wz) = (
+        aw(ax, Weighting::Wd),
+        aw(ay, Weighting::Wd),
+        aw(az, Weighting::Wk),
+    );
+    let av = ((1.4 * wx).powi(2) + (1.4 * wy).powi(2) + wz * wz).sqrt();
+    assert!((num(&v, "a_v_mps2") / av - 1.0).abs() < 1e-2, "{v}");
+    assert!((num(&v, "a_wz_mps2") / wz - 1.0).abs() < 1e-2);
+    assert_eq!(v["dominant_axis"], "z");
+    assert_eq!(v["k"], serde_json::json!([1.4, 1.4, 1.0]));
+    for key in [
+        "vdv_mps1_75",
+        "vdv_x_mps1_75",
+        "msdv_mps1_5",
+        "vomiting_percent",
+        "hours_to_enter_zone",
+    ] {
+        assert!(v[key].is_number(), "{key}: {v}");
+    }
+    assert!(v["spinal_dose"]["s_ed_mpa"].is_number());
+    assert_eq!(v["x"]["weighting"], "Wd");
+    assert_eq!(v["z"]["weighting"], "Wk");
+    let (code, out, _) = haulride(&["wbv", "--input", p, "--columns", "ax,ay,az"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("vector sum a_v") && out.contains("vertical (z)"),
+        "{out}"
+    );
+    let (code, _, err) = haulride(&["wbv", "--input", p, "--columns", "ax,ay"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--columns"), "{err}");
+}
+
+#[test]
+fn wbv_wf_reports_msdv_and_the_percentage_who_may_vomit() {
+    let dir = crate::common::empty_dir("cli-exposure-wf");
+    let path = dir.join("heave.csv");
+    let (fs, f, a) = (20.0, 0.2, 1.0);
+    let mut text = String::from("t_s,az\n");
+    for i in 0..(1200.0 * fs) as usize {
+        let t = i as f64 / fs;
+        let _ = writeln!(text, "{t},{}", a * (2.0 * PI * f * t).sin());
+    }
+    std::fs::write(&path, text).unwrap();
+    let v = json(&[
+        "wbv",
+        "--input",
+        path.to_str().unwrap(),
+        "--column",
+        "az",
+        "--weighting",
+        "wf",
+        "--json",
+    ]);
+    let msdv = a / 2f64.sqrt() * Weighting::Wf.analog_magnitude(f) * 1200f64.sqrt();
+    assert!((num(&v, "msdv_mps1_5") / msdv - 1.0).abs() < 5e-3, "{v}");
+    assert!((num(&v, "vomiting_percent") - num(&v, "msdv_mps1_5") / 3.0).abs() < 1e-9);
+}
