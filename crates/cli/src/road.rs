@@ -4,7 +4,7 @@ use crate::common::{positive, print_json, RoadArgs};
 use haulride::error::{Error, Result};
 use haulride::input::truck::TruckSpec;
 use haulride::road::source::{analyse, RoadSource};
-use haulride::road::write_csv;
+use haulride::road::{gd0_for_iri, iri, write_csv, Iri, IRI_PER_SQRT_GD0};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -22,6 +22,11 @@ pub struct Args {
     /// Truck file whose front track width sets the left/right coherence.
     #[arg(long, value_name = "FILE")]
     truck: Option<PathBuf>,
+    /// Ask for a generated road by its International Roughness Index (m/km):
+    /// G_d(n0) = (IRI / 539)^2, the mean relation of generated roads
+    /// (docs/wbv.md, "Roads by IRI").
+    #[arg(long, value_name = "M_PER_KM", conflicts_with_all = ["road_class", "gd0", "road_file"])]
+    iri: Option<f64>,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -34,7 +39,13 @@ struct Report {
     length_m: f64,
     dx_m: f64,
     requested_gd0_m3: Option<f64>,
+    /// The IRI asked for with --iri (m/km).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    requested_iri_m_per_km: Option<f64>,
     fitted: haulride::road::source::Roughness,
+    /// IRI of the left and right track (golden quarter-car, ASTM E1926).
+    #[serde(flatten)]
+    iri: Iri,
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -42,7 +53,13 @@ pub fn run(a: Args) -> Result<()> {
         Some(p) => TruckSpec::from_file(p)?,
         None => TruckSpec::cat775(),
     };
-    let source = a.road.source()?;
+    let source = match a.iri {
+        Some(v) => RoadSource::Generated {
+            gd0_m3: gd0_for_iri(v)?,
+            seed: a.road.seed,
+        },
+        None => a.road.source()?,
+    };
     let length = positive("--length-m", a.length_m, 400_000.0, "m")?;
     let profile = source.profile(&truck, length)?;
     let (file, requested) = match &source {
@@ -63,13 +80,16 @@ pub fn run(a: Args) -> Result<()> {
         }
     };
     let fitted = analyse(&profile)?;
+    let iri = iri(&profile)?;
     let report = Report {
         source: source.describe(),
         file,
         length_m: profile.length(),
         dx_m: profile.dx(),
         requested_gd0_m3: requested,
+        requested_iri_m_per_km: a.iri,
         fitted,
+        iri,
     };
     if a.json {
         return print_json(&report);
@@ -93,6 +113,16 @@ pub fn run(a: Args) -> Result<()> {
         f.right_gd0_m3 * 1e6,
         f.class
     );
+    println!(
+        "  IRI (golden quarter-car, ASTM E1926) {:.2} m/km left, {:.2} m/km right",
+        iri.iri_left_m_per_km, iri.iri_right_m_per_km
+    );
+    if let Some(v) = a.iri {
+        println!(
+            "  asked for IRI {v} m/km: G_d(n0) = ({v} / {IRI_PER_SQRT_GD0})^2 = {:.1}e-6 m^3",
+            gd0_for_iri(v)? * 1e6
+        );
+    }
     println!(
         "  free-fit waviness w = {:.2} (left), {:.2} (right); ISO 8608 uses w = 2",
         f.waviness[0], f.waviness[1]

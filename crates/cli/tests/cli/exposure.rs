@@ -95,3 +95,26 @@ fn wbv_wf_reports_msdv_and_the_percentage_who_may_vomit() {
     assert!((num(&v, "msdv_mps1_5") / msdv - 1.0).abs() < 5e-3, "{v}");
     assert!((num(&v, "vomiting_percent") - num(&v, "msdv_mps1_5") / 3.0).abs() < 1e-9);
 }
+
+#[test]
+fn road_reports_iri_and_can_be_asked_for_by_iri() {
+    let dir = crate::common::empty_dir("cli-exposure-road");
+    let out = dir.join("r.csv");
+    let o = out.to_str().unwrap();
+    let v = json(&["road", "--iri", "6", "--seed", "5", "--out", o, "--json"]);
+    let gd0 = (6.0f64 / haulride::road::IRI_PER_SQRT_GD0).powi(2);
+    assert!(
+        (num(&v, "requested_gd0_m3") / gd0 - 1.0).abs() < 1e-12,
+        "{v}"
+    );
+    for key in ["iri_left_m_per_km", "iri_right_m_per_km"] {
+        let iri = num(&v, key);
+        assert!((iri / 6.0 - 1.0).abs() < 0.04, "{key} = {iri}");
+    }
+    // A measured profile: the IRI of the file just written, read back.
+    let back = json(&["road", "--road-file", o, "--json"]);
+    assert!((num(&back, "iri_left_m_per_km") / num(&v, "iri_left_m_per_km") - 1.0).abs() < 1e-3);
+    let (code, _, err) = haulride(&["road", "--iri=-2", "--out", o]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("iri"), "{err}");
+}

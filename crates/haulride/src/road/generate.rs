@@ -19,7 +19,7 @@ const BETA_STREAM: u64 = 2;
 /// Left:  `q_L(S) = sum_k a_k cos(2 pi n_k S + alpha_k)`,
 /// right: `q_R(S) = sum_k a_k [gamma_k cos(2 pi n_k S + alpha_k)
 ///                   + sqrt(1 - gamma_k^2) cos(2 pi n_k S + beta_k)]`,
-/// with `a_k = sqrt(2 G_d(n_k) dn)` and `gamma_k = exp(-kappa n_k B)`.
+/// with `a_k = sqrt(2 G_d(n_k) dn)` and `gamma_k` the coherence of the spec's model ([`RoadSpec::gamma`]).
 /// Neither includes the fade-in.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Harmonics {
@@ -37,7 +37,7 @@ pub struct Harmonics {
     pub alpha: Vec<f64>,
     /// Independent right-track phases `beta_k` in `[0, 2 pi)`.
     pub beta: Vec<f64>,
-    /// Left/right coherence `gamma_k = exp(-kappa n_k B)`.
+    /// Left/right coherence `gamma_k` the coherence of the spec's model ([`RoadSpec::gamma`]).
     pub gamma: Vec<f64>,
 }
 

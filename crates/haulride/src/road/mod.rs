@@ -45,6 +45,7 @@
 mod csv;
 mod error;
 mod generate;
+mod iri;
 mod iso8608;
 mod profile;
 mod psd;
@@ -54,6 +55,11 @@ mod spec;
 pub use csv::{read_csv, read_csv_str, write_csv, write_csv_to, CsvImportOptions, CSV_HEADER};
 pub use error::RoadError;
 pub use generate::{fade_in_factor, generate, harmonics, Harmonics};
+pub use iri::{
+    gd0_for_iri, golden_car, iri, iri_for_gd0, iri_of_track, moving_average, Iri, GOLDEN_C,
+    GOLDEN_K1, GOLDEN_K2, GOLDEN_MU, GOLDEN_SPEED_MPS, INIT_LENGTH_M, IRI_PER_SQRT_GD0,
+    IRI_SPREAD_PER_KM, MOVING_AVERAGE_M,
+};
 pub use iso8608::Iso8608Class;
 pub use profile::{RoadProfile, TrackSample, MAX_GRID_POINTS};
 pub use psd::{
@@ -61,8 +67,8 @@ pub use psd::{
     WelchOptions, DEFAULT_SEGMENT_LEN,
 };
 pub use spec::{
-    RoadSpec, DEFAULT_DX_M, DEFAULT_FADE_IN_M, DEFAULT_KAPPA, DEFAULT_LENGTH_M, DEFAULT_N_MAX,
-    DEFAULT_N_MIN, DEFAULT_WAVINESS, MAX_DX_M, N0_CYCLES_PER_M,
+    Coherence, RoadSpec, DEFAULT_DX_M, DEFAULT_FADE_IN_M, DEFAULT_KAPPA, DEFAULT_LENGTH_M,
+    DEFAULT_N_MAX, DEFAULT_N_MIN, DEFAULT_WAVINESS, MAX_DX_M, N0_CYCLES_PER_M,
 };
 
 /// Result type of the road module.

@@ -45,6 +45,34 @@ fn default_fade_in() -> f64 {
     DEFAULT_FADE_IN_M
 }
 
+/// The left/right coherence model of a generated road.
+///
+/// In JSON/TOML: `{"model": "exponential"}` (the default; uses the spec's
+/// `kappa`) or `{"model": "rational", "a": .., "n_a": .., "w": .., "p": ..}`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "lowercase", deny_unknown_fields)]
+pub enum Coherence {
+    /// `gamma(n) = exp(-kappa n B)` with the spec's `kappa` (docs/model.md
+    /// Section 7).
+    #[default]
+    Exponential,
+    /// The rational model compared by Kropáč and Múčka (after Ammon):
+    /// `gamma(n) = [1 + (n B^a / n_a)^w]^(-p)`, with the track distance `B`
+    /// in m and `n` in cycles/m. The parameters are fitted to measured road
+    /// pairs in the literature; haulride has no default for them (we could
+    /// not check the published values here), so the spec must give all four.
+    Rational {
+        /// Exponent of the track distance, `a` (dimensionless).
+        a: f64,
+        /// Reference frequency `n_a` (cycles/m times m^a).
+        n_a: f64,
+        /// Shape exponent `w`.
+        w: f64,
+        /// Decay exponent `p`.
+        p: f64,
+    },
+}
+
 /// Everything that determines one random two-track road realisation.
 ///
 /// Only `gd0_m3`, `track_width_m` and `seed` are required when deserialising;
@@ -80,6 +108,9 @@ pub struct RoadSpec {
     /// Length of the cosine fade-in at the start (m); 0 disables it.
     #[serde(default = "default_fade_in")]
     pub fade_in_m: f64,
+    /// Left/right coherence model (default: exponential with `kappa`).
+    #[serde(default)]
+    pub coherence: Coherence,
 }
 
 impl RoadSpec {
@@ -97,6 +128,7 @@ impl RoadSpec {
             track_width_m,
             seed,
             fade_in_m: DEFAULT_FADE_IN_M,
+            coherence: Coherence::Exponential,
         }
     }
 
@@ -110,10 +142,17 @@ impl RoadSpec {
         self.gd0_m3 * (n / N0_CYCLES_PER_M).powf(-self.waviness)
     }
 
-    /// Target left/right coherence function `gamma(n) = exp(-kappa*n*B)`
-    /// (MODEL.md Section 7); the magnitude-squared coherence is `gamma^2`.
+    /// Target left/right coherence function of the spec's model:
+    /// `gamma(n) = exp(-kappa*n*B)` (MODEL.md Section 7) or the rational
+    /// `[1 + (n B^a / n_a)^w]^(-p)`; the magnitude-squared coherence is
+    /// `gamma^2`.
     pub fn gamma(&self, n: f64) -> f64 {
-        (-self.kappa * n * self.track_width_m).exp()
+        match self.coherence {
+            Coherence::Exponential => (-self.kappa * n * self.track_width_m).exp(),
+            Coherence::Rational { a, n_a, w, p } => {
+                (1.0 + (n * self.track_width_m.powf(a) / n_a).powf(w)).powf(-p)
+            }
+        }
     }
 
     /// Checks every field; the error names the first bad field and its value.
@@ -151,6 +190,14 @@ impl RoadSpec {
             return Err(invalid("kappa", self.kappa, "finite and at least 0".into()));
         }
         positive("track_width_m", self.track_width_m, "m")?;
+        if let Coherence::Rational { a, n_a, w, p } = self.coherence {
+            if !(a.is_finite() && a >= 0.0) {
+                return Err(invalid("coherence.a", a, "finite and at least 0".into()));
+            }
+            positive("coherence.n_a", n_a, "")?;
+            positive("coherence.w", w, "")?;
+            positive("coherence.p", p, "")?;
+        }
         if !(self.fade_in_m.is_finite() && self.fade_in_m >= 0.0) {
             return Err(invalid(
                 "fade_in_m",

@@ -4,5 +4,6 @@
 
 mod csv;
 mod generate;
+mod iri;
 mod profile;
 mod psd;

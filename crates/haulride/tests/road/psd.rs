@@ -126,3 +126,67 @@ fn zero_kappa_gives_identical_tracks() {
         assert!((l - r).abs() <= 1e-12 * scale);
     }
 }
+
+/// The rational coherence model `[1 + (n B^a / n_a)^w]^(-p)`: the generated
+/// tracks follow it as they follow the exponential one.
+#[test]
+fn left_right_coherence_follows_the_rational_model() {
+    use haulride::road::Coherence;
+    let opts = WelchOptions::default();
+    for seed in SEEDS {
+        let mut spec = RoadSpec::new(2000e-6, 3.6, seed);
+        spec.length_m = 20_000.0;
+        spec.coherence = Coherence::Rational {
+            a: 0.5,
+            n_a: 0.6,
+            w: 2.0,
+            p: 1.0,
+        };
+        let p = generate(&spec).unwrap();
+        let cross = welch_cross_spectrum(p.left(), p.right(), p.dx(), &opts).unwrap();
+        let coh = cross.coherence();
+        for n0 in [0.02, 0.05, 0.1, 0.2, 0.4, 1.0] {
+            let est = band_mean(&cross.n, |i| coh[i], n0);
+            let target = band_mean(&cross.n, |i| spec.gamma(cross.n[i]).powi(2), n0);
+            assert!(
+                (est - target).abs() < 0.06,
+                "seed {seed}: coherence {est} vs gamma^2 = {target} at n = {n0}"
+            );
+        }
+        // The two models differ where it matters: at n = 0.1 (10 m waves)
+        // this rational one keeps 0.83 against exp(-1.5 n B)'s 0.34.
+        let exp = RoadSpec::new(2000e-6, 3.6, seed);
+        assert!(spec.gamma(0.1).powi(2) - exp.gamma(0.1).powi(2) > 0.3);
+        // The PSD of each track is unchanged by the coherence model.
+        for track in [p.left(), p.right()] {
+            let fit = fit_roughness(
+                &welch_psd(track, p.dx(), &opts).unwrap(),
+                spec.n_min,
+                spec.n_max,
+                2.0,
+            )
+            .unwrap();
+            assert!((fit.gd0_m3 / spec.gd0_m3 - 1.0).abs() < 0.03);
+        }
+    }
+    let bad = RoadSpec {
+        coherence: Coherence::Rational {
+            a: 0.5,
+            n_a: 0.0,
+            w: 2.0,
+            p: 1.0,
+        },
+        ..RoadSpec::new(2000e-6, 3.6, 1)
+    };
+    assert!(bad
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("coherence.n_a"));
+    let s: RoadSpec = serde_json::from_str(
+        r#"{"gd0_m3": 0.002, "track_width_m": 3.6, "seed": 7,
+            "coherence": {"model": "rational", "a": 0.5, "n_a": 0.3, "w": 2, "p": 1}}"#,
+    )
+    .unwrap();
+    assert!(matches!(s.coherence, Coherence::Rational { .. }));
+}
