@@ -15,6 +15,7 @@ mod report;
 mod road;
 mod simulate;
 mod study;
+mod sweep;
 mod validate;
 mod wbv;
 
@@ -58,6 +59,11 @@ enum Command {
     /// axis factor k = 1.4 of a horizontal seat axis (ISO 2631-1, 7.2.3);
     /// otherwise k = 1.
     Wbv(wbv::Args),
+    /// The driver's exposure over road level x speed x load x design:
+    /// a_w, a_v, VDV, MSDV and hours to the ISO 2631-1 caution zone, with a
+    /// heat map (classes C-F, 10-40 km/h, empty and loaded, R and O by
+    /// default).
+    Sweep(sweep::Args),
     /// Measure the optimisation's speed on this machine (a few seconds).
     Bench(bench::Args),
 }
@@ -76,6 +82,7 @@ fn run() -> i32 {
         Command::Study(a) => study::run(a),
         Command::Report(a) => report::run(a),
         Command::Wbv(a) => wbv::run(a),
+        Command::Sweep(a) => sweep::run(a),
         Command::Bench(a) => bench::run(a),
     };
     match result {

@@ -30,6 +30,7 @@
 
 pub mod comfort;
 pub mod error;
+pub mod exposure;
 pub mod input;
 pub mod lanes;
 pub mod model;

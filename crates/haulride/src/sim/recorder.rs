@@ -42,6 +42,14 @@ pub struct TimeSeries {
     pub cabin_accel: Vec<f64>,
     /// Seat-point vertical acceleration at every integration step (m/s^2).
     pub seat_accel: Vec<f64>,
+    /// Cabin roll and pitch about static and their accelerations,
+    /// `[phi_c, theta_c, phi_ddot_c, theta_ddot_c]` (rad, rad/s^2), at every
+    /// integration step: with `manoeuvre_full` the input of the fore-aft
+    /// and lateral seat acceleration (`exposure::SeatAxes`).
+    pub cabin_rotation: Vec<[f64; 4]>,
+    /// Longitudinal and lateral manoeuvre acceleration `[a_x, a_y]`
+    /// (m/s^2) at every integration step.
+    pub manoeuvre_full: Vec<[f64; 2]>,
 }
 
 /// Observer that fills a [`TimeSeries`], keeping every `decimation`-th step.
@@ -75,6 +83,15 @@ impl Observer for Recorder {
         self.series
             .seat_accel
             .push(a[0] + self.seat.0 * a[2] + self.seat.1 * a[1]);
+        self.series.cabin_rotation.push([
+            s.state[1] - self.q_static[1],
+            s.state[2] - self.q_static[2],
+            a[1],
+            a[2],
+        ]);
+        self.series
+            .manoeuvre_full
+            .push([s.kinematics.inertial.a_x, s.kinematics.inertial.a_y]);
         if !s.index.is_multiple_of(self.decimation) {
             return;
         }

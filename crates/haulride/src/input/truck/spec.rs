@@ -149,6 +149,20 @@ pub struct Cabin {
     /// Driver seat point left of the cabin CG (m, cabin frame), for ISO 2631-1.
     #[serde(default)]
     pub seat_y_m: f64,
+    /// Driver seat point above the cabin CG (m, cabin frame; negative
+    /// below), for the fore-aft and lateral seat acceleration from cabin
+    /// pitch and roll. Default [`DEFAULT_SEAT_Z_M`].
+    #[serde(default = "default_seat_z")]
+    pub seat_z_m: f64,
+}
+
+/// Default seat height above the cabin CG (m): -0.5, the seat surface
+/// about half a metre below the CG of an off-highway truck cab (see
+/// docs/truck-format.md).
+pub const DEFAULT_SEAT_Z_M: f64 = -0.5;
+
+fn default_seat_z() -> f64 {
+    DEFAULT_SEAT_Z_M
 }
 
 /// Fluid properties and end stops.

@@ -166,6 +166,7 @@ pub fn validate(spec: &TruckSpec, source: &str) -> Result<()> {
     c.within("cabin.c_c_ns_per_m", k.c_c_ns_per_m, 0.0, 1e7, "N s/m")?;
     c.within("cabin.seat_x_m", k.seat_x_m, -5.0, 5.0, "m")?;
     c.within("cabin.seat_y_m", k.seat_y_m, -5.0, 5.0, "m")?;
+    c.within("cabin.seat_z_m", k.seat_z_m, -3.0, 3.0, "m")?;
 
     let h = &spec.hydraulics;
     c.within(

@@ -1,0 +1,289 @@
+//! `haulride sweep`: the driver's exposure over a grid of road level x
+//! speed x load x design (library: `haulride::exposure`).
+
+use crate::common::{positive, print_json, set_threads, TruckArgs};
+use haulride::error::{Error, Result};
+use haulride::exposure::{sweep, to_csv, Cell, RoadLevel, SweepDesign, SweepSpec};
+use haulride::input::design::Design;
+use haulride::input::load::LoadCase;
+use haulride::road::Iso8608Class;
+use haulride::suspension::PAPER_TABLE4;
+use haulride_plot::{HeatMap, HeatPanel};
+use serde::Serialize;
+use std::path::PathBuf;
+
+/// Options of `sweep`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    #[command(flatten)]
+    truck: TruckArgs,
+    /// Road levels as ISO 8608 classes, comma-separated.
+    #[arg(long, value_name = "C,D,..", default_value = "C,D,E,F", conflicts_with_all = ["iri", "gd0"])]
+    classes: String,
+    /// Road levels as IRI values (m/km), comma-separated.
+    #[arg(long, value_name = "M_PER_KM,..", conflicts_with = "gd0")]
+    iri: Option<String>,
+    /// Road levels as G_d(n0) values (m^3), comma-separated.
+    #[arg(long, value_name = "M3,..")]
+    gd0: Option<String>,
+    /// Speeds (km/h), comma-separated.
+    #[arg(long, value_name = "KMH,..", default_value = "10,20,30,40")]
+    speeds_kmh: String,
+    /// Load cases, comma-separated: empty, loaded or a payload in tonnes.
+    #[arg(long, value_name = "LOAD,..", default_value = "empty,loaded")]
+    loads: String,
+    /// Designs, comma-separated: R (the truck file's struts), O (key point O
+    /// of --keypoints, or the paper's Table 4 O without it), or a design
+    /// JSON file.
+    #[arg(long, value_name = "R,O,FILE", default_value = "R,O")]
+    designs: String,
+    /// keypoints.json of a study, for the design O.
+    #[arg(long, value_name = "FILE")]
+    keypoints: Option<PathBuf>,
+    /// Road seeds per cell, comma-separated.
+    #[arg(long, value_name = "N,..", default_value = "1,2,3")]
+    seeds: String,
+    /// Simulated time per seed (s).
+    #[arg(long, default_value_t = 60.0)]
+    duration_s: f64,
+    /// Daily exposure (h) for the MSDV.
+    #[arg(long, value_name = "H", default_value_t = 8.0)]
+    exposure_h: f64,
+    /// Output directory: sweep.csv, sweep.json and sweep.svg (the heat map).
+    #[arg(long, value_name = "DIR", default_value = "sweep")]
+    out: PathBuf,
+    /// Worker threads (default: all cores); results do not depend on it.
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar.
+    #[arg(long)]
+    quiet: bool,
+    /// Print the JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Serialize)]
+struct Report<'a> {
+    haulride_version: &'static str,
+    truck: String,
+    seeds: &'a [u64],
+    duration_s: f64,
+    exposure_h: f64,
+    cells: &'a [Cell],
+}
+
+fn list<T>(flag: &str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
+    let items: Vec<&str> = text
+        .split(',')
+        .map(str::trim)
+        .filter(|s| !s.is_empty())
+        .collect();
+    if items.is_empty() {
+        return Err(Error::invalid(
+            "command line",
+            flag,
+            text,
+            "must list at least one value",
+        ));
+    }
+    items.into_iter().map(parse).collect()
+}
+
+fn number(flag: &'static str) -> impl Fn(&str) -> Result<f64> {
+    move |s: &str| {
+        s.parse::<f64>()
+            .map_err(|_| Error::invalid("command line", flag, s, "must be a number"))
+    }
+}
+
+/// The paper's Table 4 design O.
+fn paper_o() -> [f64; 8] {
+    std::array::from_fn(|i| PAPER_TABLE4[i][1])
+}
+
+fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, [f64; 8])> {
+    let Some(path) = keypoints else {
+        return Ok(("O".into(), paper_o()));
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse {
+        file: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let o = haulride::paper::data::key_point(&v, "O")
+        .and_then(|k| k.x)
+        .ok_or_else(|| {
+            Error::invalid(
+                path.display().to_string(),
+                "O",
+                "missing",
+                "must hold key point O with its eight parameters",
+            )
+        })?;
+    Ok(("O".into(), o))
+}
+
+pub fn run(a: Args) -> Result<()> {
+    set_threads(a.threads)?;
+    let truck = a.truck.load()?;
+    let levels: Vec<RoadLevel> = match (&a.iri, &a.gd0) {
+        (Some(t), _) => list("--iri", t, |s| Ok(RoadLevel::Iri(number("--iri")(s)?)))?,
+        (None, Some(t)) => list("--gd0", t, |s| Ok(RoadLevel::Gd0(number("--gd0")(s)?)))?,
+        (None, None) => list("--classes", &a.classes, |s| {
+            s.parse::<Iso8608Class>()
+                .map(RoadLevel::Class)
+                .map_err(|e| Error::invalid("command line", "--classes", s, e.to_string()))
+        })?,
+    };
+    let speeds = list("--speeds-kmh", &a.speeds_kmh, number("--speeds-kmh"))?;
+    let loads = list("--loads", &a.loads, LoadCase::parse)?;
+    let seeds = list("--seeds", &a.seeds, |s| {
+        s.parse::<u64>()
+            .map_err(|_| Error::invalid("command line", "--seeds", s, "must be whole numbers"))
+    })?;
+    let designs = list("--designs", &a.designs, |s| {
+        Ok(match s {
+            "R" | "r" => SweepDesign {
+                name: "R".into(),
+                truck: truck.clone(),
+            },
+            "O" | "o" => {
+                let (name, x) = design_o(&a.keypoints)?;
+                SweepDesign {
+                    truck: Design::from_vector(&x).apply(&truck, "design O")?,
+                    name,
+                }
+            }
+            file => {
+                let p = PathBuf::from(file);
+                SweepDesign {
+                    truck: Design::from_file(&p)?.apply(&truck, file)?,
+                    name: p
+                        .file_stem()
+                        .map_or(file.to_string(), |n| n.to_string_lossy().into_owned()),
+                }
+            }
+        })
+    })?;
+    let exposure_h = positive("--exposure-h", a.exposure_h, 24.0, "h (one day)")?;
+    let mut spec = SweepSpec::default_grid(designs);
+    spec.levels = levels;
+    spec.speeds_kmh = speeds;
+    spec.loads = loads;
+    spec.seeds = seeds;
+    spec.duration_s = a.duration_s;
+    spec.exposure.daily_exposure_h = exposure_h;
+
+    let bar = indicatif::ProgressBar::new(spec.cell_count() as u64);
+    if a.quiet || a.json {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{spinner} [{elapsed_precise}] {bar:30} cell {pos}/{len} (ETA {eta})",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let started = std::time::Instant::now();
+    let cells = sweep(&spec, &|| bar.inc(1))?;
+    bar.finish_and_clear();
+    let wall = started.elapsed().as_secs_f64();
+
+    let report = Report {
+        haulride_version: env!("CARGO_PKG_VERSION"),
+        truck: a.truck.label(),
+        seeds: &spec.seeds,
+        duration_s: spec.duration_s,
+        exposure_h,
+        cells: &cells,
+    };
+    std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
+    haulride_io::write_atomic(a.out.join("sweep.csv"), to_csv(&cells).as_bytes())?;
+    haulride_io::write_json(a.out.join("sweep.json"), &report)?;
+    let svg = heat_map(&spec, &cells)
+        .to_svg()
+        .map_err(|e| Error::Scenario(e.to_string()))?;
+    haulride_io::write_atomic(a.out.join("sweep.svg"), svg.as_bytes())?;
+    if a.json {
+        return print_json(&report);
+    }
+    println!(
+        "haulride sweep: {} cells x {} seeds x {} s in {wall:.1} s; wrote {}/sweep.csv, sweep.json, sweep.svg",
+        cells.len(),
+        spec.seeds.len(),
+        spec.duration_s,
+        a.out.display()
+    );
+    print!("{}", hours_table(&spec, &cells));
+    Ok(())
+}
+
+/// Daily hours to the lower bound of the caution zone, one panel per
+/// design and load: rows road level, columns speed.
+fn heat_map(spec: &SweepSpec, cells: &[Cell]) -> HeatMap {
+    let mut panels = Vec::new();
+    let per_panel = spec.levels.len() * spec.speeds_kmh.len();
+    for (k, chunk) in cells.chunks(per_panel).enumerate() {
+        let d = &spec.designs[k / spec.loads.len()];
+        let load = spec.loads[k % spec.loads.len()];
+        panels.push(HeatPanel {
+            title: format!("design {}, {}", d.name, load),
+            rows: spec.levels.iter().map(|l| l.label()).collect(),
+            columns: spec
+                .speeds_kmh
+                .iter()
+                .map(|v| format!("{v} km/h"))
+                .collect(),
+            values: chunk
+                .chunks(spec.speeds_kmh.len())
+                .map(|r| r.iter().map(|c| c.hours_to_hgcz_lower).collect())
+                .collect(),
+        });
+    }
+    HeatMap {
+        title: "Daily hours before the ISO 2631-1 health guidance caution zone (lower bound)"
+            .into(),
+        x_title: "speed".into(),
+        y_title: "road level".into(),
+        value_title: "hours".into(),
+        panels,
+        panels_per_row: spec.loads.len().max(1),
+        range: (0.1, 24.0),
+        log: true,
+        decimals: 2,
+    }
+}
+
+/// The hours to the lower / upper bound as a text table per design and load.
+pub fn hours_table(spec: &SweepSpec, cells: &[Cell]) -> String {
+    let mut s = String::new();
+    let per_panel = spec.levels.len() * spec.speeds_kmh.len();
+    for (k, chunk) in cells.chunks(per_panel).enumerate() {
+        let d = &spec.designs[k / spec.loads.len()];
+        let load = spec.loads[k % spec.loads.len()];
+        s.push_str(&format!(
+            "\ndesign {}, {load}: hours to the caution zone, lower / upper bound\n",
+            d.name
+        ));
+        s.push_str(&format!("  {:<14}", "road"));
+        for v in &spec.speeds_kmh {
+            s.push_str(&format!("{:>14}", format!("{v} km/h")));
+        }
+        s.push('\n');
+        for row in chunk.chunks(spec.speeds_kmh.len()) {
+            s.push_str(&format!("  {:<14}", row[0].road));
+            for c in row {
+                s.push_str(&format!(
+                    "{:>14}",
+                    format!(
+                        "{:.2} / {:.1}",
+                        c.hours_to_hgcz_lower, c.hours_to_hgcz_upper
+                    )
+                ));
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
