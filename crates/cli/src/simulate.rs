@@ -2,7 +2,9 @@
 
 use crate::common::{positive, print_json, RoadArgs, TruckArgs, WbvArgs};
 use haulride::comfort::ComfortError;
+use haulride::comfort::TriaxialEvaluation;
 use haulride::error::{Error, Result};
+use haulride::exposure::SeatAxes;
 use haulride::input::load::LoadCase;
 use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use haulride::sim::scenario::{road_length_for, Prepared};
@@ -74,6 +76,48 @@ struct Report<'a> {
     /// Why `wbv` is null.
     #[serde(skip_serializing_if = "Option::is_none")]
     wbv_not_evaluated: Option<String>,
+    /// Three seat axes (fore-aft and lateral from cabin pitch, roll and the
+    /// manoeuvres; vertical as `wbv` at the seat), ISO 2631-1 with Wd, Wd,
+    /// Wk and k = 1.4, 1.4, 1; null when the run is too short.
+    seat_axes: Option<SeatAxesReport>,
+}
+
+/// The `seat_axes` block.
+#[derive(Serialize)]
+struct SeatAxesReport {
+    /// Seat height above the cabin CG (m), truck key cabin.seat_z_m.
+    seat_z_m: f64,
+    a_v_mps2: f64,
+    vdv_mps1_75: f64,
+    a_wx_mps2: f64,
+    a_wy_mps2: f64,
+    a_wz_mps2: f64,
+    vdv_x_mps1_75: f64,
+    vdv_y_mps1_75: f64,
+    vdv_z_mps1_75: f64,
+    dominant_axis: &'static str,
+    dominant_k_a_w_mps2: f64,
+    hours_to_enter_zone: Option<f64>,
+    hours_to_leave_zone: Option<f64>,
+}
+
+fn seat_axes_report(e: &TriaxialEvaluation, seat_z_m: f64) -> SeatAxesReport {
+    let h = e.health();
+    SeatAxesReport {
+        seat_z_m,
+        a_v_mps2: e.a_v_mps2,
+        vdv_mps1_75: e.vdv_mps1_75,
+        a_wx_mps2: e.axes[0].a_w_mps2,
+        a_wy_mps2: e.axes[1].a_w_mps2,
+        a_wz_mps2: e.axes[2].a_w_mps2,
+        vdv_x_mps1_75: e.axes[0].vdv_mps175,
+        vdv_y_mps1_75: e.axes[1].vdv_mps175,
+        vdv_z_mps1_75: e.axes[2].vdv_mps175,
+        dominant_axis: e.dominant_axis.name(),
+        dominant_k_a_w_mps2: e.dominant_k_a_w_mps2,
+        hours_to_enter_zone: h.hours_to_enter_zone,
+        hours_to_leave_zone: h.hours_to_leave_zone,
+    }
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -113,6 +157,12 @@ pub fn run(a: Args) -> Result<()> {
             }
             Err(e) => return Err(e),
         };
+    // Three seat axes; a run too short for ISO 2631-1 has none.
+    let seat_axes = match SeatAxes::from_series(&series, truck.cabin.seat_z_m).evaluate(&exposure) {
+        Ok(e) => Some(e),
+        Err(Error::Comfort(ComfortError::SignalTooShort { .. })) => None,
+        Err(e) => return Err(e),
+    };
     let report = Report {
         haulride_version: env!("CARGO_PKG_VERSION"),
         truck: truck.name.clone(),
@@ -125,6 +175,9 @@ pub fn run(a: Args) -> Result<()> {
         summary: &summary,
         wbv: wbv.as_ref(),
         wbv_not_evaluated,
+        seat_axes: seat_axes
+            .as_ref()
+            .map(|e| seat_axes_report(e, truck.cabin.seat_z_m)),
     };
     if let Some(dir) = &a.out {
         haulride_io::write_atomic(dir.join("timeseries.csv"), series.to_csv().as_bytes())?;
@@ -155,6 +208,25 @@ pub fn run(a: Args) -> Result<()> {
             (Some(w), _) => print!("{}", w.to_table()),
             (None, Some(why)) => println!("whole-body vibration not evaluated: {why}"),
             (None, None) => {}
+        }
+        if let Some(e) = &seat_axes {
+            println!();
+            println!(
+                "three seat axes (seat {:+.2} m above the cabin CG; Wd, Wd, Wk; k = 1.4, 1.4, 1)",
+                truck.cabin.seat_z_m
+            );
+            for (i, ax) in ["x fore-aft", "y lateral", "z vertical"].iter().enumerate() {
+                println!(
+                    "  {ax:<11} a_w {:.4} m/s^2, VDV {:.4} m/s^1.75",
+                    e.axes[i].a_w_mps2, e.axes[i].vdv_mps175
+                );
+            }
+            println!(
+                "  vector sum a_v {:.4} m/s^2, combined VDV {:.4} m/s^1.75, dominant axis {}",
+                e.a_v_mps2,
+                e.vdv_mps1_75,
+                e.dominant_axis.describe()
+            );
         }
         if let Some(dir) = &a.out {
             println!();

@@ -118,3 +118,85 @@ fn road_reports_iri_and_can_be_asked_for_by_iri() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("iri"), "{err}");
 }
+
+/// A sweep cell is the seed-combined result of the same runs `simulate`
+/// makes: with one seed, its `a_w` is `simulate`'s seat `a_w` and its
+/// three-axis `a_v` is `simulate`'s; with two seeds, the r.m.s. of the two.
+#[test]
+fn a_sweep_cell_equals_single_simulate_runs() {
+    let dir = crate::common::empty_dir("cli-exposure-sweep");
+    let out = dir.to_str().unwrap();
+    let v = json(&[
+        "sweep",
+        "--classes",
+        "D",
+        "--speeds-kmh",
+        "20",
+        "--loads",
+        "loaded",
+        "--designs",
+        "R",
+        "--seeds",
+        "4,5",
+        "--duration-s",
+        "20",
+        "--out",
+        out,
+        "--json",
+    ]);
+    let cells = v["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 1);
+    let c = &cells[0];
+    for key in [
+        "road",
+        "g_d_n0_m3",
+        "iri_m_per_km",
+        "speed_kmh",
+        "load",
+        "design",
+        "a_w_mps2",
+        "a_v_mps2",
+        "vdv",
+        "msdv",
+        "hours_to_hgcz_lower",
+        "hours_to_hgcz_upper",
+    ] {
+        assert!(!c[key].is_null(), "{key} missing in {c}");
+    }
+    let sim = |seed: &str| {
+        json(&[
+            "simulate",
+            "--road-class",
+            "D",
+            "--speed-kmh",
+            "20",
+            "--load",
+            "loaded",
+            "--seed",
+            seed,
+            "--duration-s",
+            "20",
+            "--json",
+        ])
+    };
+    let (a, b) = (sim("4"), sim("5"));
+    let aw = |s: &serde_json::Value| num(&s["wbv"], "a_w_mps2");
+    let av = |s: &serde_json::Value| num(&s["seat_axes"], "a_v_mps2");
+    let rms2 = |x: f64, y: f64| ((x * x + y * y) / 2.0).sqrt();
+    assert!(
+        (num(c, "a_w_mps2") / rms2(aw(&a), aw(&b)) - 1.0).abs() < 1e-9,
+        "{c}"
+    );
+    assert!(
+        (num(c, "a_v_mps2") / rms2(av(&a), av(&b)) - 1.0).abs() < 1e-9,
+        "{c}"
+    );
+    let k_a_w = num(c, "k_a_w_mps2");
+    assert!((num(c, "hours_to_hgcz_lower") - 8.0 * (0.47 / k_a_w).powi(2)).abs() < 1e-9);
+    assert!((num(c, "hours_to_hgcz_upper") - 8.0 * (0.93 / k_a_w).powi(2)).abs() < 1e-9);
+    for f in ["sweep.csv", "sweep.json", "sweep.svg"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 2);
+}
