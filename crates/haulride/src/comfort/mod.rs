@@ -1,4 +1,4 @@
-//! Whole-body vibration evaluation after ISO 2631-1:1997 (MODEL.md
+//! Whole-body vibration evaluation after ISO 2631-1:1997 (docs/model.md
 //! Section 9; paper Section 2.2).
 //!
 //! Data flow: acceleration record -> [`WeightingFilter`] (Annex A) ->

@@ -13,7 +13,7 @@ const ALPHA_STREAM: u64 = 1;
 /// Stream label of the independent right-track phases `beta_k`.
 const BETA_STREAM: u64 = 2;
 
-/// The harmonics of one road realisation (paper Eq. (13), MODEL.md Section 7):
+/// The harmonics of one road realisation (paper Eq. (13), docs/model.md Section 7):
 /// `n_k = k*dn` for every integer `k` with `n_k` in `[n_min, n_max]`.
 ///
 /// Left:  `q_L(S) = sum_k a_k cos(2 pi n_k S + alpha_k)`,
@@ -61,7 +61,7 @@ impl Harmonics {
 }
 
 /// Fade-in factor `0.5*(1 - cos(pi*S/fade_in))` for `0 <= S < fade_in`, 0 for
-/// `S < 0` and 1 beyond (MODEL.md Section 7). `fade_in_m = 0` gives a step at 0.
+/// `S < 0` and 1 beyond (docs/model.md Section 7). `fade_in_m = 0` gives a step at 0.
 pub fn fade_in_factor(s: f64, fade_in_m: f64) -> f64 {
     if s < 0.0 {
         0.0
@@ -131,7 +131,7 @@ pub fn harmonics(spec: &RoadSpec) -> Result<Harmonics> {
 }
 
 /// Generates the two-track road of `spec` on the grid `S_i = i*dx_m`,
-/// `0 <= S_i`, covering `length_m`, with the fade-in applied (MODEL.md
+/// `0 <= S_i`, covering `length_m`, with the fade-in applied (docs/model.md
 /// Section 7, paper Eq. (13)).
 ///
 /// The sum is evaluated exactly on the grid with one inverse FFT of length

@@ -1,4 +1,4 @@
-//! Road excitation after ISO 8608 (MODEL.md Section 7, paper Section 2.3).
+//! Road excitation after ISO 8608 (docs/model.md Section 7, paper Section 2.3).
 //!
 //! A road is two parallel tracks (left, right) of vertical profile height
 //! `q(S)` over travelled distance `S`, stored on a uniform grid from `S = 0`

@@ -6,7 +6,7 @@ use super::{Result, RoadError};
 /// keeps a mistyped length or spacing from exhausting memory.
 pub const MAX_GRID_POINTS: usize = 1 << 23;
 
-/// Heights and slopes of both tracks at one distance (MODEL.md Section 7):
+/// Heights and slopes of both tracks at one distance (docs/model.md Section 7):
 /// the tyre reads `q = left` or `right` and `qdot = dq/dS * v(t)`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct TrackSample {
@@ -129,7 +129,7 @@ impl RoadProfile {
 
     /// Fails if a run that reads the road up to `distance_max_m` (m) would
     /// drive past the end: running past the end of a profile is an error,
-    /// not an extrapolation (MODEL.md Section 7). Call before every run.
+    /// not an extrapolation (docs/model.md Section 7). Call before every run.
     pub fn check_covers(&self, distance_max_m: f64) -> Result<()> {
         if distance_max_m <= self.length() {
             Ok(())

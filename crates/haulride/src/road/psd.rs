@@ -62,7 +62,7 @@ pub struct CrossSpectrum {
 impl CrossSpectrum {
     /// Magnitude-squared coherence `|G_ab|^2 / (G_aa G_bb)` per bin, in
     /// `[0, 1]`; 0 where either PSD is zero (e.g. the mean bin). For the
-    /// generated road its expectation is `gamma(n)^2` (MODEL.md Section 7),
+    /// generated road its expectation is `gamma(n)^2` (docs/model.md Section 7),
     /// with a bias of about `(1 - gamma^2)^2 / segments`.
     pub fn coherence(&self) -> Vec<f64> {
         self.g_aa

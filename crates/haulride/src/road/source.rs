@@ -27,7 +27,7 @@ pub enum RoadSource {
 
 impl RoadSource {
     /// The profile for `truck`, at least `min_length` m long when generated
-    /// (track width `B = 2*b_tf`, MODEL.md Section 7).
+    /// (track width `B = 2*b_tf`, docs/model.md Section 7).
     pub fn profile(&self, truck: &TruckSpec, min_length: f64) -> Result<RoadProfile> {
         match self {
             RoadSource::Generated { gd0_m3, seed } => {

@@ -1,4 +1,4 @@
-//! Specification of a random ISO 8608 road (MODEL.md Section 7).
+//! Specification of a random ISO 8608 road (docs/model.md Section 7).
 
 use serde::{Deserialize, Serialize};
 
@@ -8,15 +8,15 @@ use super::{Iso8608Class, Result, RoadError};
 pub const N0_CYCLES_PER_M: f64 = 0.1;
 /// Default waviness `w` (ISO 8608 Section 5.2 / paper Eq. (14)).
 pub const DEFAULT_WAVINESS: f64 = 2.0;
-/// Default lower edge of the generated band (cycles/m), MODEL.md Section 7.
+/// Default lower edge of the generated band (cycles/m), docs/model.md Section 7.
 pub const DEFAULT_N_MIN: f64 = 0.011;
-/// Default upper edge of the generated band (cycles/m), MODEL.md Section 7.
+/// Default upper edge of the generated band (cycles/m), docs/model.md Section 7.
 pub const DEFAULT_N_MAX: f64 = 2.83;
-/// Default road length (m): enough for every standard run (MODEL.md Section 7).
+/// Default road length (m): enough for every standard run (docs/model.md Section 7).
 pub const DEFAULT_LENGTH_M: f64 = 1000.0;
 /// Default grid spacing (m).
 pub const DEFAULT_DX_M: f64 = 0.05;
-/// Largest grid spacing allowed for a stored profile (m), MODEL.md Section 7.
+/// Largest grid spacing allowed for a stored profile (m), docs/model.md Section 7.
 pub const MAX_DX_M: f64 = 0.05;
 /// Default coherence decay `kappa` in `gamma(n) = exp(-kappa*n*B)`.
 pub const DEFAULT_KAPPA: f64 = 1.5;
@@ -143,7 +143,7 @@ impl RoadSpec {
     }
 
     /// Target left/right coherence function of the spec's model:
-    /// `gamma(n) = exp(-kappa*n*B)` (MODEL.md Section 7) or the rational
+    /// `gamma(n) = exp(-kappa*n*B)` (docs/model.md Section 7) or the rational
     /// `[1 + (n B^a / n_a)^w]^(-p)`; the magnitude-squared coherence is
     /// `gamma^2`.
     pub fn gamma(&self, n: f64) -> f64 {

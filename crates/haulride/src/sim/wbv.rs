@@ -1,10 +1,10 @@
-//! Whole-body vibration of a simulated run (MODEL.md Section 9): the cabin
+//! Whole-body vibration of a simulated run (docs/model.md Section 9): the cabin
 //! vertical acceleration at the measurement point, at the full integration
 //! rate, evaluated after ISO 2631-1 by [`crate::comfort::evaluate`].
 //!
 //! For small angles a cabin point at `(x, y)` from the cabin CG (cabin
 //! frame, x forward, y left) accelerates vertically by
-//! `z_ddot_c + x*theta_ddot_c + y*phi_ddot_c` (MODEL.md Section 1); the
+//! `z_ddot_c + x*theta_ddot_c + y*phi_ddot_c` (docs/model.md Section 1); the
 //! [`Recorder`](super::Recorder) keeps that signal for the truck's seat
 //! point (`cabin.seat_x_m`, `cabin.seat_y_m`) and `z_ddot_c` for the CG.
 
