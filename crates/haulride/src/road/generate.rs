@@ -13,13 +13,13 @@ const ALPHA_STREAM: u64 = 1;
 /// Stream label of the independent right-track phases `beta_k`.
 const BETA_STREAM: u64 = 2;
 
-/// The harmonics of one road realisation (paper Eq. (13), MODEL.md Section 7):
+/// The harmonics of one road realisation (paper Eq. (13), docs/model.md Section 7):
 /// `n_k = k*dn` for every integer `k` with `n_k` in `[n_min, n_max]`.
 ///
 /// Left:  `q_L(S) = sum_k a_k cos(2 pi n_k S + alpha_k)`,
 /// right: `q_R(S) = sum_k a_k [gamma_k cos(2 pi n_k S + alpha_k)
 ///                   + sqrt(1 - gamma_k^2) cos(2 pi n_k S + beta_k)]`,
-/// with `a_k = sqrt(2 G_d(n_k) dn)` and `gamma_k = exp(-kappa n_k B)`.
+/// with `a_k = sqrt(2 G_d(n_k) dn)` and `gamma_k` the coherence of the spec's model ([`RoadSpec::gamma`]).
 /// Neither includes the fade-in.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Harmonics {
@@ -37,7 +37,7 @@ pub struct Harmonics {
     pub alpha: Vec<f64>,
     /// Independent right-track phases `beta_k` in `[0, 2 pi)`.
     pub beta: Vec<f64>,
-    /// Left/right coherence `gamma_k = exp(-kappa n_k B)`.
+    /// Left/right coherence `gamma_k` the coherence of the spec's model ([`RoadSpec::gamma`]).
     pub gamma: Vec<f64>,
 }
 
@@ -61,7 +61,7 @@ impl Harmonics {
 }
 
 /// Fade-in factor `0.5*(1 - cos(pi*S/fade_in))` for `0 <= S < fade_in`, 0 for
-/// `S < 0` and 1 beyond (MODEL.md Section 7). `fade_in_m = 0` gives a step at 0.
+/// `S < 0` and 1 beyond (docs/model.md Section 7). `fade_in_m = 0` gives a step at 0.
 pub fn fade_in_factor(s: f64, fade_in_m: f64) -> f64 {
     if s < 0.0 {
         0.0
@@ -131,7 +131,7 @@ pub fn harmonics(spec: &RoadSpec) -> Result<Harmonics> {
 }
 
 /// Generates the two-track road of `spec` on the grid `S_i = i*dx_m`,
-/// `0 <= S_i`, covering `length_m`, with the fade-in applied (MODEL.md
+/// `0 <= S_i`, covering `length_m`, with the fade-in applied (docs/model.md
 /// Section 7, paper Eq. (13)).
 ///
 /// The sum is evaluated exactly on the grid with one inverse FFT of length
