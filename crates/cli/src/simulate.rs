@@ -162,7 +162,7 @@ pub fn run(a: Args) -> Result<()> {
     let seat_axes = match SeatAxes::from_series(&series, truck.cabin.seat_z_m).evaluate(&exposure) {
         Ok(e) => Some(e),
         Err(Error::Comfort(ComfortError::SignalTooShort { .. })) => None,
-        Err(e) => return Err(e),
+        Err(e) => return Err(e.into()),
     };
     let report = Report {
         haulride_version: env!("CARGO_PKG_VERSION"),

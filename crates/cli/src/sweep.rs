@@ -2,7 +2,8 @@
 //! speed x load x design (library: `haulride::exposure`).
 
 use crate::common::{positive, print_json, set_threads, TruckArgs};
-use haulride::error::{Error, Result};
+use crate::error::{CliError, Result};
+use haulride::error::Error;
 use haulride::exposure::{sweep, to_csv, Cell, RoadLevel, SweepDesign, SweepSpec};
 use haulride::input::design::Design;
 use haulride::input::load::LoadCase;
@@ -73,19 +74,14 @@ struct Report<'a> {
     cells: &'a [Cell],
 }
 
-fn list<T>(flag: &str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
+fn list<T>(flag: &'static str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
     let items: Vec<&str> = text
         .split(',')
         .map(str::trim)
         .filter(|s| !s.is_empty())
         .collect();
     if items.is_empty() {
-        return Err(Error::invalid(
-            "command line",
-            flag,
-            text,
-            "must list at least one value",
-        ));
+        return Err(CliError::usage(flag, text, "must list at least one value"));
     }
     items.into_iter().map(parse).collect()
 }
@@ -93,7 +89,7 @@ fn list<T>(flag: &str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<
 fn number(flag: &'static str) -> impl Fn(&str) -> Result<f64> {
     move |s: &str| {
         s.parse::<f64>()
-            .map_err(|_| Error::invalid("command line", flag, s, "must be a number"))
+            .map_err(|_| CliError::usage(flag, s, "must be a number"))
     }
 }
 
@@ -133,14 +129,16 @@ pub fn run(a: Args) -> Result<()> {
         (None, None) => list("--classes", &a.classes, |s| {
             s.parse::<Iso8608Class>()
                 .map(RoadLevel::Class)
-                .map_err(|e| Error::invalid("command line", "--classes", s, e.to_string()))
+                .map_err(|e| CliError::usage("--classes", s, e.to_string()))
         })?,
     };
     let speeds = list("--speeds-kmh", &a.speeds_kmh, number("--speeds-kmh"))?;
-    let loads = list("--loads", &a.loads, LoadCase::parse)?;
+    let loads: Vec<LoadCase> = list("--loads", &a.loads, |s| {
+        crate::options::load_case(s).map_err(|e| CliError::usage("--loads", s, e))
+    })?;
     let seeds = list("--seeds", &a.seeds, |s| {
         s.parse::<u64>()
-            .map_err(|_| Error::invalid("command line", "--seeds", s, "must be whole numbers"))
+            .map_err(|_| CliError::usage("--seeds", s, "must be whole numbers"))
     })?;
     let designs = list("--designs", &a.designs, |s| {
         Ok(match s {
@@ -203,7 +201,7 @@ pub fn run(a: Args) -> Result<()> {
     haulride_io::write_json(a.out.join("sweep.json"), &report)?;
     let svg = heat_map(&spec, &cells)
         .to_svg()
-        .map_err(|e| Error::Scenario(e.to_string()))?;
+        .map_err(Error::Plot)?;
     haulride_io::write_atomic(a.out.join("sweep.svg"), svg.as_bytes())?;
     if a.json {
         return print_json(&report);
