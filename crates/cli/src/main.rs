@@ -5,6 +5,7 @@
 //! nowhere in the library.
 
 mod bench;
+mod calibrate;
 mod common;
 mod evaluate;
 mod modes;
@@ -58,6 +59,10 @@ enum Command {
     /// axis factor k = 1.4 of a horizontal seat axis (ISO 2631-1, 7.2.3);
     /// otherwise k = 1.
     Wbv(wbv::Args),
+    /// Fit a truck (any truck-file key, and the road model) to measured
+    /// quantities in a target file: global then local search, residual
+    /// table, parameter moves and identifiability (resumable).
+    Calibrate(calibrate::Args),
     /// Measure the optimisation's speed on this machine (a few seconds).
     Bench(bench::Args),
 }
@@ -77,6 +82,7 @@ fn run() -> i32 {
         Command::Report(a) => report::run(a),
         Command::Wbv(a) => wbv::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Calibrate(a) => calibrate::run(a),
     };
     match result {
         Ok(()) => 0,

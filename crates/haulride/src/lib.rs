@@ -28,6 +28,7 @@
 // docs/model.md writes them; iterator chains would hide that correspondence.
 #![allow(clippy::needless_range_loop)]
 
+pub mod calibrate;
 pub mod comfort;
 pub mod error;
 pub mod input;

@@ -1,0 +1,144 @@
+//! `haulride calibrate`: fit a truck (and the road model) to measured
+//! quantities listed in a target file, with a progress bar, a checkpoint
+//! after every iteration, Ctrl-C handling and `--resume`.
+
+use crate::common::print_json;
+use haulride::calibrate::{
+    identifiability_markdown, parameters_markdown, residuals_markdown, Calibrator, Checkpoint,
+    Ending, Flow,
+};
+use haulride::error::{Error, Result};
+use haulride::input::truck::TruckSpec;
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Options of `calibrate`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Target file (TOML, see docs/calibration.md), e.g. presets/targets-paper.toml.
+    #[arg(long, value_name = "FILE.toml", required_unless_present = "resume")]
+    targets: Option<PathBuf>,
+    /// Truck description to start from (TOML); default: the built-in CAT 775 preset.
+    #[arg(long, value_name = "FILE")]
+    truck: Option<PathBuf>,
+    /// Output folder: calibrated.toml, residuals.md/.csv, parameters.md,
+    /// identifiability.md, history.csv, result.json, checkpoint.json.
+    #[arg(long, value_name = "DIR", default_value = "out/calibrate")]
+    out: PathBuf,
+    /// Continue an interrupted calibration from DIR/checkpoint.json (writes to DIR).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["targets", "truck"])]
+    resume: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// No progress bar and no tables.
+    #[arg(long)]
+    quiet: bool,
+    /// Print the result as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Stop as if interrupted after this iteration (for testing resume).
+    #[arg(long, hide = true)]
+    stop_after: Option<usize>,
+}
+
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            std::process::exit(130);
+        }
+        eprintln!("\ninterrupt: finishing this iteration and writing a checkpoint (Ctrl-C again to stop at once)");
+    });
+}
+
+pub fn run(a: Args) -> Result<()> {
+    crate::common::set_threads(a.threads)?;
+    let (mut cal, dir) = match &a.resume {
+        Some(dir) => {
+            let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
+            if !a.quiet {
+                eprintln!(
+                    "resuming the calibration in {} at iteration {} ({} evaluations so far)",
+                    dir.display(),
+                    cp.state.history.len(),
+                    cp.state.evaluations
+                );
+            }
+            (Calibrator::resume(cp)?, dir.clone())
+        }
+        None => {
+            let path = a.targets.as_ref().ok_or_else(|| {
+                Error::invalid("command line", "--targets", "(missing)", "give a target file")
+            })?;
+            let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+            let truck = match &a.truck {
+                Some(p) => TruckSpec::from_file(p)?,
+                None => TruckSpec::cat775(),
+            };
+            let c = Calibrator::new(&truck, &text, &path.display().to_string())?;
+            if !a.quiet {
+                let f = &c.calibration.file;
+                eprintln!(
+                    "calibrating {} against {} ({} targets, {} free parameters, road seeds {:?}, search seed {}) -> {}",
+                    truck.name,
+                    path.display(),
+                    f.targets.len(),
+                    f.parameters.len(),
+                    f.seeds,
+                    f.search.seed,
+                    a.out.display()
+                );
+            }
+            (c, a.out.clone())
+        }
+    };
+    install_interrupt_handler();
+    let total = cal.state.total_iterations() as u64;
+    let bar = crate::progress::bar(total, a.quiet);
+    let stop_after = a.stop_after;
+    let mut observer = |p: &haulride::calibrate::Progress| {
+        bar.set_length(p.total as u64);
+        bar.set_position(p.iteration as u64);
+        bar.set_message(format!(
+            "{} {} evals, cost {:.3e}",
+            p.row.stage, p.row.evaluations, p.row.best_cost
+        ));
+        if INTERRUPTED.load(Ordering::SeqCst) || stop_after.is_some_and(|s| p.iteration >= s) {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
+    };
+    let (ending, result) = cal.run(&dir, &mut observer)?;
+    if ending == Ending::Stopped {
+        bar.abandon();
+        eprintln!(
+            "stopped after iteration {}; continue with\n  haulride calibrate --resume {}",
+            cal.state.history.len(),
+            dir.display()
+        );
+        std::process::exit(130);
+    }
+    bar.finish_and_clear();
+    let result = result.ok_or_else(|| Error::Scenario("the calibration has no result".into()))?;
+    if a.json {
+        return print_json(&result);
+    }
+    if !a.quiet {
+        println!("Residuals (mean over road seeds {:?}):\n", result.seeds);
+        println!("{}", residuals_markdown(&result));
+        if !result.parameters.is_empty() {
+            println!("Parameters:\n\n{}", parameters_markdown(&result));
+            println!("Identifiability:\n\n{}", identifiability_markdown(&result));
+        }
+        println!(
+            "calibrated truck: {}; all tables in {}",
+            dir.join("calibrated.toml").display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
