@@ -69,6 +69,19 @@ impl Calibration {
             tree,
             source: source.to_string(),
         };
+        for kind in cal.file.scenarios_used() {
+            let d = cal.file.scenario.duration_s(kind);
+            for (_, kmh) in RUNS {
+                DrivingProfile::new(kmh / 3.6, d, manoeuvres_of(kind)).map_err(|e| {
+                    Error::invalid(
+                        source,
+                        format!("scenario.{}.duration_s", kind.name()),
+                        d,
+                        e.to_string(),
+                    )
+                })?;
+            }
+        }
         for (i, p) in cal.file.parameters.iter().enumerate() {
             let at = format!("parameter[{i}].key");
             let v = if let Some(k) = p.key.strip_prefix("road.") {
@@ -246,6 +259,15 @@ fn road_for(truck: &TruckSpec, road: &RoadModel, file: &TargetFile, seed: u64) -
     Ok(generate(&spec)?)
 }
 
+/// The manoeuvres of a scenario: none for validation, start, lane change
+/// and brake for tuning (`docs/model.md` Section 4).
+fn manoeuvres_of(kind: ScenarioKind) -> Manoeuvres {
+    match kind {
+        ScenarioKind::Validation => Manoeuvres::NONE,
+        ScenarioKind::Tuning => Manoeuvres::STANDARD,
+    }
+}
+
 /// Runs one (scenario, design) pair on `road`: both runs of [`RUNS`].
 fn run_pair(
     truck: &TruckSpec,
@@ -254,10 +276,7 @@ fn run_pair(
     road: &RoadProfile,
     weighted: bool,
 ) -> Result<PairRuns> {
-    let manoeuvres = match kind {
-        ScenarioKind::Validation => Manoeuvres::NONE,
-        ScenarioKind::Tuning => Manoeuvres::STANDARD,
-    };
+    let manoeuvres = manoeuvres_of(kind);
     let mut out = Vec::with_capacity(RUNS.len());
     for (load, kmh) in RUNS {
         let mut model = Model::new(&Params::new(truck, load));
