@@ -2,6 +2,7 @@
 //!
 //! One test binary for the subject; each file is one part of it.
 
+mod calibrate;
 mod commands;
 mod common;
 mod optimize;

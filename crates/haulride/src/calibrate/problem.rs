@@ -55,7 +55,23 @@ pub struct ModelValues {
 
 /// The statistics of one (scenario, design) pair on one seed: one entry
 /// per run of [`RUNS`].
-type PairRuns = Vec<Statistics>;
+type PairRuns = Vec<RunStats>;
+
+/// One run's statistics and the time integral of the chassis pitch about
+/// its static value (for the pitch measured from the reference
+/// configuration).
+#[derive(Clone, Debug)]
+struct RunStats {
+    stats: Statistics,
+    int_dtheta: f64,
+}
+
+impl crate::sim::Observer for RunStats {
+    fn observe(&mut self, s: &crate::sim::StepView) {
+        self.stats.observe(s);
+        self.int_dtheta += s.weight * (s.state[5] - self.stats.q_static[5]);
+    }
+}
 
 impl Calibration {
     /// Checks that every free truck key exists in `truck` as a real number
@@ -293,29 +309,46 @@ fn run_pair(
             let f = WeightingFilter::new(Weighting::Wk, 1.0 / DEFAULT_DT).map_err(Error::Comfort)?;
             stats = stats.with_seat_filter(f);
         }
+        let mut run = RunStats {
+            stats,
+            int_dtheta: 0.0,
+        };
         integrate(
             &prepared.model,
             &prepared.equilibrium,
             road,
             &profile,
             DEFAULT_DT,
-            &mut stats,
+            &mut run,
         )
         .map_err(|e| Error::Scenario(format!("{load}: {e}")))?;
-        out.push(stats);
+        out.push(run);
     }
     Ok(out)
 }
 
 /// One target's value from the runs of its (scenario, design) pair.
 fn target_value(runs: &PairRuns, q: Quantity, load: LoadSelection, strut: Option<usize>, band: [f64; 2]) -> f64 {
-    let sel: Vec<Statistics> = runs
+    let chosen: Vec<&RunStats> = runs
         .iter()
         .enumerate()
         .filter(|(k, _)| load.includes(*k))
-        .map(|(_, s)| s.clone())
+        .map(|(_, s)| s)
         .collect();
+    let sel: Vec<Statistics> = chosen.iter().map(|r| r.stats.clone()).collect();
     match q {
+        Quantity::ChassisPitchFromReferenceRmsDeg => {
+            // int (theta_s + d)^2 = theta_s^2 T + 2 theta_s int d + int d^2.
+            let t: f64 = sel.iter().map(|s| s.duration).sum();
+            let sum: f64 = chosen
+                .iter()
+                .map(|r| {
+                    let ts = r.stats.q_static[5];
+                    ts * ts * r.stats.duration + 2.0 * ts * r.int_dtheta + r.stats.int_dq2[5]
+                })
+                .sum();
+            (sum / t).sqrt().to_degrees()
+        }
         Quantity::GasPressureRmsKpa => {
             let j = strut.unwrap_or(0);
             let t: f64 = sel.iter().map(|s| s.duration).sum();

@@ -81,6 +81,12 @@ pub enum Quantity {
     ChassisRollRmsDeg,
     /// RMS chassis pitch about its static value (deg), objective 3.
     ChassisPitchRmsDeg,
+    /// RMS chassis pitch measured from the reference configuration
+    /// (`docs/model.md` Section 1: tyres undeflected, struts fully
+    /// extended), static attitude included (deg). Not an objective of the
+    /// study: a diagnostic of how the paper may have measured pitch
+    /// (`docs/calibration.md`, "Why our pitch barely responds").
+    ChassisPitchFromReferenceRmsDeg,
     /// Largest front strut stroke (mm).
     StrokeMaxFrontMm,
     /// Largest rear strut stroke (mm).
@@ -102,6 +108,7 @@ impl Quantity {
             Quantity::CabinAccelRmsMps2 => "cabin_accel_rms_mps2",
             Quantity::ChassisRollRmsDeg => "chassis_roll_rms_deg",
             Quantity::ChassisPitchRmsDeg => "chassis_pitch_rms_deg",
+            Quantity::ChassisPitchFromReferenceRmsDeg => "chassis_pitch_from_reference_rms_deg",
             Quantity::StrokeMaxFrontMm => "stroke_max_front_mm",
             Quantity::StrokeMaxRearMm => "stroke_max_rear_mm",
             Quantity::StrokeMinFrontMm => "stroke_min_front_mm",
