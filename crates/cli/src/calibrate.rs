@@ -71,7 +71,12 @@ pub fn run(a: Args) -> Result<()> {
         }
         None => {
             let path = a.targets.as_ref().ok_or_else(|| {
-                Error::invalid("command line", "--targets", "(missing)", "give a target file")
+                Error::invalid(
+                    "command line",
+                    "--targets",
+                    "(missing)",
+                    "give a target file",
+                )
             })?;
             let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
             let truck = match &a.truck {

@@ -38,32 +38,64 @@ fn calibrate_writes_its_tables_and_resumes_to_the_same_result() {
     let t = targets.to_str().unwrap();
 
     let whole = fresh_dir("calib-whole");
-    let (code, out, err) = haulride(&["calibrate", "--targets", t, "--out", whole.to_str().unwrap()]);
+    let (code, out, err) = haulride(&[
+        "calibrate",
+        "--targets",
+        t,
+        "--out",
+        whole.to_str().unwrap(),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("| target | measured | before"), "{out}");
     assert!(out.contains("cabin.c_c_ns_per_m"), "{out}");
     assert!(out.contains("Condition number"), "{out}");
-    for f in ["calibrated.toml", "residuals.md", "residuals.csv", "parameters.md", "identifiability.md", "result.json"] {
+    for f in [
+        "calibrated.toml",
+        "residuals.md",
+        "residuals.csv",
+        "parameters.md",
+        "identifiability.md",
+        "result.json",
+    ] {
         assert!(whole.join(f).is_file(), "{f}");
     }
 
     let parted = fresh_dir("calib-parted");
     let p = parted.to_str().unwrap();
-    let (code, _, err) = haulride(&["calibrate", "--targets", t, "--out", p, "--quiet", "--stop-after", "2"]);
+    let (code, _, err) = haulride(&[
+        "calibrate",
+        "--targets",
+        t,
+        "--out",
+        p,
+        "--quiet",
+        "--stop-after",
+        "2",
+    ]);
     assert_eq!(code, 130, "{err}");
     assert!(err.contains("--resume"), "{err}");
     assert!(!parted.join("result.json").exists());
     let (code, _, err) = haulride(&["calibrate", "--resume", p, "--quiet"]);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(read(&whole.join("residuals.csv")), read(&parted.join("residuals.csv")));
-    assert_eq!(read(&whole.join("calibrated.toml")), read(&parted.join("calibrated.toml")));
+    assert_eq!(
+        read(&whole.join("residuals.csv")),
+        read(&parted.join("residuals.csv"))
+    );
+    assert_eq!(
+        read(&whole.join("calibrated.toml")),
+        read(&parted.join("calibrated.toml"))
+    );
 }
 
 #[test]
 fn a_bad_target_file_is_a_clear_error() {
     let tmp = empty_dir("calib-bad");
     let targets = tmp.join("bad.toml");
-    std::fs::write(&targets, SMALL.replace("value = 1.0", "value = 1.0\nweight = 0.0")).unwrap();
+    std::fs::write(
+        &targets,
+        SMALL.replace("value = 1.0", "value = 1.0\nweight = 0.0"),
+    )
+    .unwrap();
     let (code, _, err) = haulride(&[
         "calibrate",
         "--targets",
@@ -72,7 +104,10 @@ fn a_bad_target_file_is_a_clear_error() {
         tmp.join("out").to_str().unwrap(),
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("bad.toml") && err.contains("weight") && err.contains("greater than 0"), "{err}");
+    assert!(
+        err.contains("bad.toml") && err.contains("weight") && err.contains("greater than 0"),
+        "{err}"
+    );
     let (code, _, err) = haulride(&["calibrate", "--resume", "/no/such/dir"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("checkpoint.json"), "{err}");

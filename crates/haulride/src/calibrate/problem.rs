@@ -103,9 +103,10 @@ impl Calibration {
             let v = if let Some(k) = p.key.strip_prefix("road.") {
                 cal.file.road.get(k)
             } else {
-                Some(lookup(&cal.tree, &p.key).map_err(|why| {
-                    Error::invalid(source, &at, &p.key, why)
-                })?)
+                Some(
+                    lookup(&cal.tree, &p.key)
+                        .map_err(|why| Error::invalid(source, &at, &p.key, why))?,
+                )
             };
             let v = v.unwrap_or(f64::NAN);
             if !(p.min <= v && v <= p.max) {
@@ -255,7 +256,12 @@ fn set(tree: &mut toml::Value, path: &str, v: f64) -> std::result::Result<(), St
 
 /// The road of one seed for `truck` under `road`, long enough for every
 /// scenario in `file`.
-fn road_for(truck: &TruckSpec, road: &RoadModel, file: &TargetFile, seed: u64) -> Result<RoadProfile> {
+fn road_for(
+    truck: &TruckSpec,
+    road: &RoadModel,
+    file: &TargetFile,
+    seed: u64,
+) -> Result<RoadProfile> {
     let longest = file
         .scenarios_used()
         .iter()
@@ -306,7 +312,8 @@ fn run_pair(
         let profile = DrivingProfile::new(kmh / 3.6, duration, manoeuvres)?;
         let mut stats = Statistics::new(prepared.equilibrium.q, prepared.seat());
         if weighted {
-            let f = WeightingFilter::new(Weighting::Wk, 1.0 / DEFAULT_DT).map_err(Error::Comfort)?;
+            let f =
+                WeightingFilter::new(Weighting::Wk, 1.0 / DEFAULT_DT).map_err(Error::Comfort)?;
             stats = stats.with_seat_filter(f);
         }
         let mut run = RunStats {
@@ -328,7 +335,13 @@ fn run_pair(
 }
 
 /// One target's value from the runs of its (scenario, design) pair.
-fn target_value(runs: &PairRuns, q: Quantity, load: LoadSelection, strut: Option<usize>, band: [f64; 2]) -> f64 {
+fn target_value(
+    runs: &PairRuns,
+    q: Quantity,
+    load: LoadSelection,
+    strut: Option<usize>,
+    band: [f64; 2],
+) -> f64 {
     let chosen: Vec<&RunStats> = runs
         .iter()
         .enumerate()
@@ -448,4 +461,3 @@ pub fn model_values(truck: &TruckSpec, road: &RoadModel, file: &TargetFile) -> R
         })
         .collect())
 }
-

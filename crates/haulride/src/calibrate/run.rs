@@ -227,7 +227,12 @@ impl Calibrator {
         let cp_path = dir.join("checkpoint.json");
         while self.step() {
             haulride_io::write_json(&cp_path, &self.checkpoint())?;
-            let row = self.state.history.last().cloned().expect("a step records a row");
+            let row = self
+                .state
+                .history
+                .last()
+                .cloned()
+                .expect("a step records a row");
             let flow = observer(&Progress {
                 iteration: row.iteration,
                 total: self.state.total_iterations(),
@@ -427,7 +432,13 @@ pub fn residuals_csv(r: &CalibrationResult) -> String {
         let _ = writeln!(
             s,
             "{},{},{},{},{},{},{}",
-            row.target, row.measured, row.before, row.after, row.before_pct, row.after_pct, row.weight
+            row.target,
+            row.measured,
+            row.before,
+            row.after,
+            row.before_pct,
+            row.after_pct,
+            row.weight
         );
     }
     s
@@ -497,9 +508,15 @@ pub fn identifiability_markdown(r: &CalibrationResult) -> String {
         id.condition_number
     );
     if id.correlated_pairs.is_empty() {
-        let _ = writeln!(s, "No parameter pair trades off (|correlation| below the threshold).");
+        let _ = writeln!(
+            s,
+            "No parameter pair trades off (|correlation| below the threshold)."
+        );
     } else {
-        let _ = writeln!(s, "Pairs that trade off (correlation of the linearised covariance):\n");
+        let _ = writeln!(
+            s,
+            "Pairs that trade off (correlation of the linearised covariance):\n"
+        );
         for p in &id.correlated_pairs {
             let _ = writeln!(s, "- `{}` and `{}`: {:+.3}", p.a, p.b, p.correlation);
         }

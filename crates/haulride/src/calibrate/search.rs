@@ -79,7 +79,13 @@ pub struct SearchState {
 
 impl SearchState {
     /// A fresh search from normalised start `u0`.
-    pub fn new(u0: &[f64], global_samples: usize, local_iterations: usize, step: f64, seed: u64) -> SearchState {
+    pub fn new(
+        u0: &[f64],
+        global_samples: usize,
+        local_iterations: usize,
+        step: f64,
+        seed: u64,
+    ) -> SearchState {
         let p = u0.len();
         let mut points = vec![u0.to_vec()];
         if p > 0 && global_samples > 0 {

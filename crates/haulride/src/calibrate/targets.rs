@@ -521,7 +521,11 @@ impl TargetFile {
         for (i, p) in self.parameters.iter().enumerate() {
             let at = format!("parameter[{i}] (key = \"{}\")", p.key);
             if self.parameters[..i].iter().any(|q| q.key == p.key) {
-                return bad(format!("{at}.key"), &p.key, "each key may be free only once");
+                return bad(
+                    format!("{at}.key"),
+                    &p.key,
+                    "each key may be free only once",
+                );
             }
             if p.is_road() && !ROAD_KEYS.iter().any(|k| p.key == format!("road.{k}")) {
                 return bad(

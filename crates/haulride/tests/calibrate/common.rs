@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 /// A scratch folder under Cargo's test space, emptied first.
 pub fn fresh_dir(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("calib-{name}-{}", std::process::id()));
+    let d =
+        Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("calib-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
     d
 }

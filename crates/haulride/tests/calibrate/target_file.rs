@@ -25,7 +25,10 @@ fn a_minimal_file_parses_with_defaults() {
     assert_eq!(f.road.kappa, 1.5);
     assert_eq!(f.road.gd0_m3, 2000e-6);
     assert!(f.parameters.is_empty());
-    assert_eq!(f.targets[0].label(), "tuning/truck/both/cabin_accel_rms_mps2");
+    assert_eq!(
+        f.targets[0].label(),
+        "tuning/truck/both/cabin_accel_rms_mps2"
+    );
 }
 
 #[test]
@@ -42,7 +45,11 @@ fn the_paper_preset_parses_and_fits_the_preset_truck() {
     assert_eq!(b.P_g0f_kpa, Some(haulride::suspension::PAPER_TABLE4[0][3]));
     assert_eq!(b.D_dvr_mm, Some(haulride::suspension::PAPER_TABLE4[7][3]));
     for p in &f.parameters {
-        assert!(p.source.is_some(), "{} has no documented bound source", p.key);
+        assert!(
+            p.source.is_some(),
+            "{} has no documented bound source",
+            p.key
+        );
     }
     Calibration::new(&TruckSpec::cat775(), f, "targets-paper.toml").unwrap();
 }
@@ -133,7 +140,10 @@ fn mistakes_are_named() {
         let e = error_of(&text);
         assert!(!e.is_empty(), "accepted:\n{body}");
         for w in *words {
-            assert!(e.contains(w), "`{w}` missing from the error for\n{body}\n-> {e}");
+            assert!(
+                e.contains(w),
+                "`{w}` missing from the error for\n{body}\n-> {e}"
+            );
         }
     }
 }
@@ -155,7 +165,9 @@ fn a_tuning_run_too_short_for_its_manoeuvres_is_refused_up_front() {
     let text = format!("seeds = [1]\n[scenario.tuning]\nduration_s = 5.0\n{ONE_TARGET}");
     let e = error_of(&text);
     assert!(
-        e.contains("t.toml") && e.contains("scenario.tuning.duration_s") && e.contains("start and brake"),
+        e.contains("t.toml")
+            && e.contains("scenario.tuning.duration_s")
+            && e.contains("start and brake"),
         "{e}"
     );
 }

@@ -89,9 +89,19 @@ fn twin_experiment_recovers_the_parameters_and_the_table_reruns() {
     let cc = r.parameters[1].calibrated;
     assert!((kt / 1.95e6 - 1.0).abs() < 0.03, "k_t {kt} (truth 1.95e6)");
     assert!((cc / 9.0e3 - 1.0).abs() < 0.05, "c_c {cc} (truth 9.0e3)");
-    assert!(r.best_cost < r.start_cost * 0.05, "{} -> {}", r.start_cost, r.best_cost);
+    assert!(
+        r.best_cost < r.start_cost * 0.05,
+        "{} -> {}",
+        r.start_cost,
+        r.best_cost
+    );
     for row in &r.residuals {
-        assert!(row.after_pct.abs() < 1.5, "{}: {:+.2} %", row.target, row.after_pct);
+        assert!(
+            row.after_pct.abs() < 1.5,
+            "{}: {:+.2} %",
+            row.target,
+            row.after_pct
+        );
     }
     let id = r.identifiability.as_ref().unwrap();
     assert_eq!(id.sensitivity.len(), 7);
@@ -139,11 +149,19 @@ fn a_stopped_calibration_resumes_exactly() {
     ));
     let start = TruckSpec::cat775();
     let mut whole = Calibrator::new(&start, &text, "r.toml").unwrap();
-    let (_, full) = whole.run(&fresh_dir("whole"), &mut |_| Flow::Continue).unwrap();
+    let (_, full) = whole
+        .run(&fresh_dir("whole"), &mut |_| Flow::Continue)
+        .unwrap();
     let dir = fresh_dir("parted");
     let mut part = Calibrator::new(&start, &text, "r.toml").unwrap();
     let (ending, none) = part
-        .run(&dir, &mut |p| if p.iteration >= 5 { Flow::Stop } else { Flow::Continue })
+        .run(&dir, &mut |p| {
+            if p.iteration >= 5 {
+                Flow::Stop
+            } else {
+                Flow::Continue
+            }
+        })
         .unwrap();
     assert_eq!(ending, Ending::Stopped);
     assert!(none.is_none());
@@ -226,7 +244,10 @@ D_dvr_mm = 3.0
         for (c, case) in val.iter().enumerate() {
             let ours = v[7 + 2 * j + c];
             let theirs = case.struts[j].gas_pressure_rms_kpa;
-            assert!((ours / theirs - 1.0).abs() < 1e-12, "strut {j} case {c}: {ours} vs {theirs}");
+            assert!(
+                (ours / theirs - 1.0).abs() < 1e-12,
+                "strut {j} case {c}: {ours} vs {theirs}"
+            );
         }
     }
 }
