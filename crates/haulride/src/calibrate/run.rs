@@ -401,8 +401,8 @@ fn fmt_num(v: f64) -> String {
 
 /// The residual table (measured, before, after, differences) as Markdown.
 pub fn residuals_markdown(r: &CalibrationResult) -> String {
-    let mut s = format!(
-        "| target | measured | before | diff | after | diff | weight |\n|---|---:|---:|---:|---:|---:|---:|\n"
+    let mut s = String::from(
+        "| target | measured | before | diff | after | diff | weight |\n|---|---:|---:|---:|---:|---:|---:|\n",
     );
     for row in &r.residuals {
         let _ = writeln!(

@@ -3,6 +3,8 @@
 //! experiment (targets made by the model itself, with noise), the residual
 //! table against re-running the calibrated truck, and resume.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 mod target_file;
 mod twin;
