@@ -203,7 +203,12 @@ mod tests {
         let names = ["a".to_string(), "b".to_string(), "c".to_string()];
         let t = ["r0".to_string(), "r1".to_string(), "r2".to_string()];
         let id = identifiability(&r, &[0.5, 0.5, 0.5], 0.01, &names, &t, 0.9);
-        assert!(id.condition_number > 100.0, "{}", id.condition_number);
+        // Singular values sqrt(2), 1 and 0.01*sqrt(2): condition number 100.
+        assert!(
+            (id.condition_number - 100.0).abs() < 1e-6,
+            "{}",
+            id.condition_number
+        );
         assert_eq!(id.correlated_pairs.len(), 1);
         assert_eq!(id.correlated_pairs[0].a, "a");
         assert!(id.correlated_pairs[0].correlation < -0.99);
