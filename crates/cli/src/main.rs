@@ -6,6 +6,7 @@
 //! nowhere in the library.
 
 mod bench;
+mod calibrate;
 mod common;
 mod error;
 mod evaluate;
@@ -67,6 +68,10 @@ enum Command {
     /// heat map (classes C-F, 10-40 km/h, empty and loaded, R and O by
     /// default).
     Sweep(sweep::Args),
+    /// Fit a truck (any truck-file key, and the road model) to measured
+    /// quantities in a target file: global then local search, residual
+    /// table, parameter moves and identifiability (resumable).
+    Calibrate(calibrate::Args),
     /// Measure the optimisation's speed on this machine (a few seconds).
     Bench(bench::Args),
 }
@@ -87,6 +92,7 @@ fn run() -> i32 {
         Command::Wbv(a) => wbv::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Bench(a) => bench::run(a).map_err(error::CliError::from),
+        Command::Calibrate(a) => calibrate::run(a),
     };
     match result {
         Ok(()) => error::EXIT_OK,
