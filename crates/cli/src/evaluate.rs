@@ -1,12 +1,16 @@
-//! `haulride evaluate`: one design through the optimisation scenario.
+//! `haulride evaluate`: one design through the optimisation scenario, on one
+//! road or (`--road-seeds`, `--scenarios`) on many, with per-road rows and a
+//! summary.
 
 use crate::common::{print_json, TruckArgs};
 use haulride::error::Result;
 use haulride::input::design::{Design, DESIGN_KEYS};
 use haulride::suspension::{
-    CabinObjective, Evaluator, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES,
+    mean_sd, seeds_text, Aggregate, CabinObjective, Evaluator, RoadSummary, RobustSpec,
+    ScenarioEvaluator, ScenarioSet, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES,
 };
 use serde_json::{json, Map, Value};
+use std::path::PathBuf;
 
 /// Options of `evaluate`.
 #[derive(clap::Args, Debug)]
@@ -19,6 +23,13 @@ pub struct Args {
     /// Objective 1: `unweighted` (the paper's) or `weighted` (ISO 2631-1 Wk at the seat).
     #[arg(long, default_value = "unweighted")]
     cabin_objective: String,
+    /// Run the design on many roads (a count N, a range A-B or a list
+    /// 1,5,9): one row per road and a summary.
+    #[arg(long, value_name = "SEEDS", conflicts_with_all = ["road_seed", "scenarios"])]
+    road_seeds: Option<String>,
+    /// Run the design on every scenario of a scenario file (docs/scenarios.md).
+    #[arg(long, value_name = "FILE.toml")]
+    scenarios: Option<PathBuf>,
     /// Print JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -32,6 +43,17 @@ pub fn run(a: Args) -> Result<()> {
         cabin_objective: CabinObjective::parse(&a.cabin_objective)?,
         ..TuningScenario::default()
     };
+    let set = match (&a.road_seeds, &a.scenarios) {
+        (Some(s), _) => Some(ScenarioSet::from_tuning(
+            &scenario,
+            haulride::suspension::parse_seeds(s, "command line", "--road-seeds")?,
+        )),
+        (None, Some(p)) => Some(ScenarioSet::from_file(p)?),
+        (None, None) => None,
+    };
+    if let Some(set) = set {
+        return run_many(&truck, &a, set);
+    }
     let evaluator = Evaluator::new(&truck, &scenario)?;
     let x = Design::of_truck(&truck);
     let o = evaluator.evaluate(&x);
@@ -85,5 +107,123 @@ pub fn run(a: Args) -> Result<()> {
     if let Some(f) = &o.failure {
         println!("  failure: {f}");
     }
+    Ok(())
+}
+
+/// One design over a scenario set: per-scenario rows (each exactly the
+/// single-road evaluation of that scenario) and their summary.
+fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSet) -> Result<()> {
+    let ev = ScenarioEvaluator::new(
+        truck,
+        &RobustSpec {
+            set,
+            aggregate: Aggregate::Mean,
+            stroke_margin_mm: 0.0,
+            racing: false,
+        },
+    )?;
+    let x = Design::of_truck(truck);
+    let o = ev.evaluate_exact(&x);
+    let summary = RoadSummary::of(&ev, &o);
+    if a.json {
+        let mut design = Map::new();
+        for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
+            design.insert(k.to_string(), json!(v));
+        }
+        let rows: Vec<Value> = ev
+            .labels()
+            .iter()
+            .zip(&o.scenarios)
+            .filter_map(|(l, s)| {
+                let s = s.as_ref()?;
+                let mut m = Map::new();
+                m.insert("road_seed".into(), json!(l.seed));
+                m.insert("gd0_m3".into(), json!(l.gd0_m3));
+                m.insert("group".into(), json!(l.group));
+                for (k, v) in OBJECTIVE_NAMES.iter().zip(s.objectives) {
+                    m.insert(k.to_string(), json!(v));
+                }
+                for (k, v) in STROKE_NAMES.iter().zip(s.strokes_mm) {
+                    m.insert(k.to_string(), json!(v));
+                }
+                m.insert("violation_m".into(), json!(s.band_violation_m));
+                m.insert("feasible".into(), json!(s.in_band()));
+                m.insert("failure".into(), json!(s.failure));
+                Some(Value::Object(m))
+            })
+            .collect();
+        return print_json(&json!({
+            "design": Value::Object(design),
+            "rows": rows,
+            "summary": summary,
+        }));
+    }
+    println!(
+        "haulride evaluate: {} ({}) on {}",
+        truck.name,
+        a.truck.label(),
+        ev.spec.set.describe()
+    );
+    println!();
+    println!(
+        "{:>8} {:>10} {:>6} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10}  band",
+        "seed",
+        "G_d(n0)",
+        "group",
+        "cabin",
+        "roll",
+        "pitch",
+        "max front",
+        "max rear",
+        "min front",
+        "min rear"
+    );
+    println!(
+        "{:>8} {:>10} {:>6} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10}",
+        "", "1e-6 m^3", "", "m/s^2", "deg", "deg", "mm", "mm", "mm", "mm"
+    );
+    for (l, s) in ev.labels().iter().zip(&o.scenarios) {
+        let Some(s) = s else { continue };
+        println!(
+            "{:>8} {:>10.0} {:>6} {:>9.4} {:>9.4} {:>9.4} {:>10.1} {:>10.1} {:>10.1} {:>10.1}  {}",
+            l.seed,
+            l.gd0_m3 * 1e6,
+            l.group,
+            s.objectives[0],
+            s.objectives[1],
+            s.objectives[2],
+            s.strokes_mm[0],
+            s.strokes_mm[1],
+            s.strokes_mm[2],
+            s.strokes_mm[3],
+            match &s.failure {
+                Some(f) => format!("failed: {f}"),
+                None if s.in_band() => "kept".to_string(),
+                None => format!("left by {:.1} mm", s.band_violation_m * 1e3),
+            }
+        );
+    }
+    println!();
+    let units = ["m/s^2", "deg", "deg"];
+    for (i, (k, u)) in OBJECTIVE_NAMES.iter().zip(units).enumerate() {
+        let st = summary.objective(i);
+        println!(
+            "  {k:<22} mean ± sd {} {u}, min {:.4}, max {:.4}",
+            mean_sd(st, 4),
+            st.min,
+            st.max
+        );
+    }
+    let band = ev.stroke_band_mm();
+    println!(
+        "  stroke band {:.0}-{:.0} mm kept on {} of {} scenarios ({:.0} %), worst excursion {:+.1} mm (seeds {})",
+        band[0],
+        band[1],
+        summary.in_band,
+        summary.scenarios,
+        100.0 * summary.feasible_fraction,
+        summary.worst_excursion_mm,
+        seeds_text(&summary.seeds)
+    );
     Ok(())
 }

@@ -6,6 +6,7 @@
 
 mod bench;
 mod common;
+mod eval_batch;
 mod evaluate;
 mod modes;
 mod optimize;
@@ -13,6 +14,7 @@ mod params;
 mod progress;
 mod report;
 mod road;
+mod scenarios;
 mod simulate;
 mod study;
 mod validate;
@@ -45,6 +47,9 @@ enum Command {
     Optimize(optimize::Args),
     /// Run one design (--design FILE.json) through the optimisation scenario.
     Evaluate(evaluate::Args),
+    /// Evaluate many designs (a CSV with the eight parameters, such as
+    /// pareto.csv) over one road or a scenario set; one row per design.
+    EvalBatch(eval_batch::Args),
     /// The paper's whole study: validation, optimisation, R against O, and an
     /// HTML report with every figure (--quick for a first look in seconds).
     Study(study::Args),
@@ -73,6 +78,7 @@ fn run() -> i32 {
         Command::Road(a) => road::run(a),
         Command::Optimize(a) => optimize::run(a),
         Command::Evaluate(a) => evaluate::run(a),
+        Command::EvalBatch(a) => eval_batch::run(a),
         Command::Study(a) => study::run(a),
         Command::Report(a) => report::run(a),
         Command::Wbv(a) => wbv::run(a),

@@ -3,6 +3,7 @@
 //! checkpoints, Ctrl-C handling and `--resume`.
 
 use crate::common::{print_json, TruckArgs};
+use crate::scenarios::ScenarioArgs;
 use haulride::error::{Error, Result};
 use haulride::suspension::{
     suspension_columns, CabinObjective, SuspensionStudy, TuningScenario, FAILED_OBJECTIVE,
@@ -48,6 +49,8 @@ pub struct Args {
     /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
     #[arg(long, default_value = "unweighted")]
     cabin_objective: String,
+    #[command(flatten)]
+    scenarios: ScenarioArgs,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -93,6 +96,7 @@ impl Target {
         truck: &TruckArgs,
         road_seed: u64,
         cabin: CabinObjective,
+        scenarios: &ScenarioArgs,
     ) -> Result<Target> {
         if name == SUSPENSION_PROBLEM {
             let t = truck.load()?;
@@ -101,9 +105,14 @@ impl Target {
                 cabin_objective: cabin,
                 ..TuningScenario::default()
             };
-            return Ok(Target::Suspension(Box::new(SuspensionStudy::new(
-                &t, &scenario,
-            )?)));
+            return Ok(Target::Suspension(Box::new(
+                SuspensionStudy::with_scenarios(
+                    &t,
+                    &scenario,
+                    scenarios.spec(&scenario)?,
+                    scenarios.holdout()?,
+                )?,
+            )));
         }
         by_name(name).map(Target::Test).ok_or_else(|| {
             Error::invalid(
@@ -142,7 +151,7 @@ impl Target {
 
     fn problem(&self) -> &dyn Problem {
         match self {
-            Target::Suspension(s) => &s.problem,
+            Target::Suspension(s) => s.optimisation_problem(),
             Target::Test(p) => &**p,
         }
     }
@@ -203,7 +212,7 @@ pub fn run(a: Args) -> Result<()> {
         None => {
             let cabin = CabinObjective::parse(&a.cabin_objective)?;
             (
-                Target::build(&a.problem, &a.truck, a.road_seed, cabin)?,
+                Target::build(&a.problem, &a.truck, a.road_seed, cabin, &a.scenarios)?,
                 a.out.clone(),
                 None,
             )
@@ -238,6 +247,9 @@ pub fn run(a: Args) -> Result<()> {
                     threads,
                     dir.display()
                 );
+                if let Target::Suspension(study) = &target {
+                    crate::scenarios::print_training(study);
+                }
             }
             Campaign::start(problem, settings, target.hypervolume_fn())?
         }

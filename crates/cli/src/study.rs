@@ -37,12 +37,21 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
+    /// Robust study: train on roads 1-8 (the paper's two runs on each),
+    /// objectives averaged, the stroke band held on every road with a 3 mm
+    /// margin (docs/scenarios.md); the report compares it with the held-out roads.
+    #[arg(long)]
+    robust: bool,
+    /// Held-out roads of the validation after the optimisation (a count N,
+    /// a range A-B or a list; default 20 seeds from 1001).
+    #[arg(long, value_name = "SEEDS")]
+    holdout_seeds: Option<String>,
     /// Also write PNG copies of the figures.
     #[arg(long)]
     png: bool,
     /// Continue an interrupted study in --out DIR from its optimiser
     /// checkpoint (truck, scenario, budget and seeds come from it).
-    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed"])]
+    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed", "robust", "holdout_seeds"])]
     resume: bool,
     /// No progress bar and no closing message.
     #[arg(long)]
@@ -105,6 +114,14 @@ pub fn run(a: Args) -> Result<()> {
     settings.seed = a.seed;
     settings.road_seed = a.road_seed;
     settings.png = a.png;
+    if a.robust {
+        settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
+    }
+    settings.holdout_seeds = a
+        .holdout_seeds
+        .as_deref()
+        .map(|s| haulride::suspension::parse_seeds(s, "command line", "--holdout-seeds"))
+        .transpose()?;
     settings.resume = a.resume;
     let mut done_gens = 0;
     if a.resume {
@@ -123,12 +140,21 @@ pub fn run(a: Args) -> Result<()> {
         }
     } else if !a.quiet {
         eprintln!(
-            "haulride study: {}; {}; NSGA-II population {} x {} generations{} -> {}",
+            "haulride study: {}; {}; NSGA-II population {} x {} generations{}{} -> {}",
             settings.truck.name,
             settings.truck_source,
             settings.pop,
             settings.gens,
             if a.quick { " (quick)" } else { "" },
+            match &settings.robust {
+                Some(r) => format!(
+                    "; robust: {}, {}, stroke margin {} mm",
+                    r.set.describe(),
+                    r.aggregate.label(),
+                    r.stroke_margin_mm
+                ),
+                None => String::new(),
+            },
             a.out.display()
         );
     }

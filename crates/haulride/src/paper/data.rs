@@ -11,7 +11,7 @@
 
 use crate::error::Result;
 use crate::paper::validation::ValidationCase;
-use crate::suspension::TuningScenario;
+use crate::suspension::{RobustSpec, TuningScenario};
 use haulride_optim::runner::{HistoryRow, RunSummary};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -64,8 +64,12 @@ pub struct StudyMeta {
     pub truck_source: String,
     /// `quick` or `paper`.
     pub budget: String,
-    /// The optimisation scenario.
+    /// The optimisation scenario (of a robust study: its first).
     pub scenario: TuningScenario,
+    /// The training scenario set of a robust study (absent: the paper's
+    /// single road).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
     /// Stroke band every strut must stay in (mm).
     pub stroke_band_mm: [f64; 2],
     /// Bounds of the eight parameters (order of [`crate::input::design::DESIGN_KEYS`]).

@@ -18,7 +18,10 @@ use crate::model::{Model, Params};
 use crate::road::{welch_psd, RoadProfile, WelchOptions, DEFAULT_N_MAX, DEFAULT_N_MIN};
 use crate::sim::scenario::{generated_road, road_length_for, Prepared};
 use crate::sim::{CabinWbv, MeasurementPoint, Statistics, TimeSeries};
-use crate::suspension::{combine, Evaluator, StudyContext, SuspensionStudy, TuningScenario};
+use crate::suspension::{
+    combine, Evaluator, RobustSpec, ScenarioSet, StudyContext, SuspensionStudy, TuningScenario,
+    DEFAULT_ROBUST_MARGIN_MM,
+};
 use haulride_io::write_json;
 use haulride_optim::runner::{
     drive, Campaign, CampaignSettings, Checkpoint, Ending, Flow, HistoryRow, RunSummary,
@@ -62,6 +65,28 @@ pub struct StudySettings {
     /// (truck, scenario, population, generations and seed then come from
     /// the checkpoint).
     pub resume: bool,
+    /// The training scenario set of a robust study ([`robust_study_spec`]);
+    /// `None`: the paper's single road.
+    pub robust: Option<RobustSpec>,
+    /// Seeds of the held-out roads; `None`: the default 20.
+    pub holdout_seeds: Option<Vec<u64>>,
+}
+
+/// Training roads of `study --robust`: seeds 1-8.
+pub const ROBUST_STUDY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
+
+/// The default scenario set of `haulride study --robust`: the paper's two
+/// runs (empty 30 km/h, loaded 20 km/h, 50 s each, standard manoeuvres) on
+/// the paper's road level with seeds 1-8, objectives averaged, the stroke
+/// band held on every road with the margin [`DEFAULT_ROBUST_MARGIN_MM`],
+/// racing on.
+pub fn robust_study_spec() -> RobustSpec {
+    RobustSpec {
+        set: ScenarioSet::paper(ROBUST_STUDY_SEEDS.collect()),
+        aggregate: crate::suspension::Aggregate::Mean,
+        stroke_margin_mm: DEFAULT_ROBUST_MARGIN_MM,
+        racing: true,
+    }
 }
 
 impl StudySettings {
@@ -79,6 +104,8 @@ impl StudySettings {
             road_seed: 1,
             png: false,
             resume: false,
+            robust: None,
+            holdout_seeds: None,
         }
     }
 }
@@ -161,7 +188,7 @@ pub fn run_study(
     } else {
         None
     };
-    let (truck, scenario) = match &checkpoint {
+    let (truck, scenario, robust, holdout_seeds) = match &checkpoint {
         Some(cp) => {
             let ctx: StudyContext =
                 serde_json::from_value(cp.context.clone()).map_err(|e| Error::Parse {
@@ -171,6 +198,8 @@ pub fn run_study(
             (
                 TruckSpec::from_toml_str(&ctx.truck_toml, "checkpoint truck")?,
                 ctx.scenario,
+                ctx.robust,
+                ctx.holdout_seeds,
             )
         }
         None => (
@@ -179,6 +208,8 @@ pub fn run_study(
                 road_seed: settings.road_seed,
                 ..TuningScenario::default()
             },
+            settings.robust.clone(),
+            settings.holdout_seeds.clone(),
         ),
     };
     let truck = &truck;
@@ -190,16 +221,25 @@ pub fn run_study(
 
     observer.stage(Stage::Validation);
     let t = Instant::now();
-    run_validation(truck, scenario.road_seed, dir)?;
+    // A robust study validates on its first training road.
+    let validation_seed = robust
+        .as_ref()
+        .and_then(|r| r.set.seeds.first().copied())
+        .unwrap_or(scenario.road_seed);
+    run_validation(truck, validation_seed, dir)?;
     let validation_s = t.elapsed().as_secs_f64();
 
     observer.stage(Stage::Optimisation);
-    let study = SuspensionStudy::new(truck, &scenario)?;
+    let study = SuspensionStudy::with_scenarios(truck, &scenario, robust, holdout_seeds)?;
+    // The study's scenario is the training set's first (its road is the
+    // one the validation and Figure 2 show).
+    let scenario = study.problem.evaluator.scenario.clone();
+    let problem = study.optimisation_problem();
     let mut campaign = match checkpoint {
-        Some(cp) => Campaign::resume(&study.problem, cp, study.hypervolume_fn())?,
+        Some(cp) => Campaign::resume(problem, cp, study.hypervolume_fn())?,
         None => {
             let cs = CampaignSettings::new(settings.pop, settings.gens, settings.seed)?;
-            Campaign::start(&study.problem, cs, study.hypervolume_fn())?
+            Campaign::start(problem, cs, study.hypervolume_fn())?
         }
     };
     let campaign_files = study.campaign_files(&opt_dir);
@@ -237,6 +277,7 @@ pub fn run_study(
         stroke_band_mm: evaluator.stroke_band.map(|v| v * 1e3),
         bounds: evaluator.bounds().iter().map(|b| [b.0, b.1]).collect(),
         scenario,
+        robust: study.robust.as_ref().map(|p| p.evaluator.spec.clone()),
         optimiser_seed: campaign.settings.seed,
         pop: campaign.settings.pop,
         gens: campaign.settings.gens,

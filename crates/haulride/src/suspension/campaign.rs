@@ -3,15 +3,18 @@
 //! the final key points.
 
 use super::evaluate::{CabinObjective, DesignOutcome, Evaluator, TuningScenario};
+use super::holdout::{attach_roads, road_summaries, roads_markdown, PointRoads};
 use super::keypoints::{key_points, FrontMember, KeyPoints};
 use super::outputs::{keypoints_json, keypoints_markdown, suspension_columns};
 use super::problem::SuspensionProblem;
 use super::problem::FAILED_OBJECTIVE;
+use super::robust::{RobustSpec, ScenarioEvaluator, ScenarioProblem};
+use super::scenario_set::{check_disjoint, default_holdout_seeds, DEFAULT_HOLDOUT_COUNT};
 use crate::error::{Error, Result};
 use crate::input::design::Design;
 use crate::input::truck::TruckSpec;
 use haulride_optim::runner::{CampaignFiles, HypervolumeFn};
-use haulride_optim::{hypervolume, ParetoFront};
+use haulride_optim::{hypervolume, ParetoFront, Problem};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -23,8 +26,16 @@ pub const SUSPENSION_PROBLEM: &str = "suspension";
 pub struct StudyContext {
     /// The truck file's text (TOML) as used.
     pub truck_toml: String,
-    /// The scenario.
+    /// The scenario (of a multi-scenario optimisation: its first).
     pub scenario: TuningScenario,
+    /// The training scenario set, aggregation, margin and racing of a
+    /// multi-scenario optimisation; absent for the paper's single road.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustSpec>,
+    /// Seeds of the held-out roads; absent: [`DEFAULT_HOLDOUT_COUNT`] seeds
+    /// from [`super::HOLDOUT_FIRST_SEED`] that are not training seeds.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub holdout_seeds: Option<Vec<u64>>,
 }
 
 /// The key points of a final front and their two files.
@@ -36,21 +47,73 @@ pub struct KeyPointOutputs {
     pub json: serde_json::Value,
     /// The content of `keypoints.md`.
     pub markdown: String,
+    /// R, O, A, B, C on the training scenarios and the held-out roads.
+    pub roads: Vec<PointRoads>,
 }
 
 /// The paper's optimisation for one truck.
 pub struct SuspensionStudy {
     /// The problem handed to NSGA-II.
     pub problem: SuspensionProblem,
-    /// The reference design R evaluated by the scalar reference path.
+    /// The reference design R evaluated by the scalar reference path (of a
+    /// multi-scenario optimisation: aggregated over the training set).
     pub reference: DesignOutcome,
+    /// The multi-scenario problem, when the training set is not the
+    /// paper's single road.
+    pub robust: Option<ScenarioProblem>,
+    /// Seeds of the held-out roads (disjoint from the training seeds).
+    pub holdout_seeds: Vec<u64>,
+    /// Whether the held-out seeds were given (stored in the context).
+    holdout_given: bool,
 }
 
 impl SuspensionStudy {
     /// Prepares the study (road generated once, R evaluated).
     pub fn new(truck: &TruckSpec, scenario: &TuningScenario) -> Result<SuspensionStudy> {
-        let evaluator = Evaluator::new(truck, scenario)?;
-        let reference = evaluator.evaluate(&Design::of_truck(truck));
+        SuspensionStudy::with_scenarios(truck, scenario, None, None)
+    }
+
+    /// Prepares a study over a training scenario set (`robust`; `None`: the
+    /// single `scenario`) with its held-out roads (`None`: the default
+    /// seeds). The held-out seeds must differ from the training seeds.
+    pub fn with_scenarios(
+        truck: &TruckSpec,
+        scenario: &TuningScenario,
+        robust: Option<RobustSpec>,
+        holdout_seeds: Option<Vec<u64>>,
+    ) -> Result<SuspensionStudy> {
+        let (scenario, training_seeds) = match &robust {
+            Some(spec) => {
+                spec.validate("scenario set")?;
+                (spec.set.scenarios()[0].clone(), spec.set.seeds.clone())
+            }
+            None => (scenario.clone(), vec![scenario.road_seed]),
+        };
+        let holdout_given = holdout_seeds.is_some();
+        let holdout = match holdout_seeds {
+            Some(h) => {
+                check_disjoint(&training_seeds, &h, "--holdout-seeds")?;
+                h
+            }
+            None => default_holdout_seeds(&training_seeds, DEFAULT_HOLDOUT_COUNT),
+        };
+        let evaluator = Evaluator::new(truck, &scenario)?;
+        let r = Design::of_truck(truck);
+        let (reference, robust) = match robust {
+            Some(spec) => {
+                let ev = ScenarioEvaluator::new(truck, &spec)?;
+                let o = ev.evaluate(&r);
+                let reference = DesignOutcome {
+                    x: o.x,
+                    objectives: o.objectives,
+                    violation: o.violation,
+                    strokes_mm: o.strokes_mm,
+                    failure: o.failure,
+                };
+                (reference, Some(ScenarioProblem { evaluator: ev }))
+            }
+            None => (evaluator.evaluate(&r), None),
+        };
         if !reference.objectives.iter().all(|v| v.is_finite()) {
             return Err(Error::Scenario(format!(
                 "the truck's own struts (design R) cannot be simulated in the optimisation scenario: {}",
@@ -60,7 +123,27 @@ impl SuspensionStudy {
         Ok(SuspensionStudy {
             problem: SuspensionProblem { evaluator },
             reference,
+            robust,
+            holdout_seeds: holdout,
+            holdout_given,
         })
+    }
+
+    /// The problem NSGA-II optimises: the multi-scenario problem when there
+    /// is one, else the paper's single-road problem.
+    pub fn optimisation_problem(&self) -> &dyn Problem {
+        match &self.robust {
+            Some(p) => p,
+            None => &self.problem,
+        }
+    }
+
+    /// The training scenario set (of one scenario for the paper's study).
+    pub fn training_spec(&self) -> RobustSpec {
+        match &self.robust {
+            Some(p) => p.evaluator.spec.clone(),
+            None => RobustSpec::single(&self.problem.evaluator.scenario),
+        }
     }
 
     /// Rebuilds the study from a checkpoint's context.
@@ -71,7 +154,7 @@ impl SuspensionStudy {
                 message: format!("the suspension context is unreadable: {e}"),
             })?;
         let truck = TruckSpec::from_toml_str(&ctx.truck_toml, "checkpoint truck")?;
-        SuspensionStudy::new(&truck, &ctx.scenario)
+        SuspensionStudy::with_scenarios(&truck, &ctx.scenario, ctx.robust, ctx.holdout_seeds)
     }
 
     /// The context to store in checkpoints.
@@ -79,6 +162,8 @@ impl SuspensionStudy {
         let ctx = StudyContext {
             truck_toml: self.problem.evaluator.truck.to_toml_string(),
             scenario: self.problem.evaluator.scenario.clone(),
+            robust: self.robust.as_ref().map(|p| p.evaluator.spec.clone()),
+            holdout_seeds: self.holdout_given.then(|| self.holdout_seeds.clone()),
         };
         serde_json::to_value(ctx).unwrap_or(serde_json::Value::Null)
     }
@@ -142,9 +227,28 @@ impl SuspensionStudy {
         let Some(points) = self.key_points(front) else {
             return Ok(None);
         };
-        let json = keypoints_json(&points);
+        let roads = self.point_roads(&points)?;
+        let mut json = keypoints_json(&points);
+        attach_roads(&mut json, &roads);
         haulride_io::write_json(dir.join("keypoints.json"), &json)?;
         let mut markdown = keypoints_markdown(&points, self.reference.violation, front.len());
+        let spec = self.training_spec();
+        let training: Vec<(String, [f64; 3])> = [
+            ("R", &points.r),
+            ("O", &points.o),
+            ("A", &points.a),
+            ("B", &points.b),
+            ("C", &points.c),
+        ]
+        .iter()
+        .map(|(n, m)| (n.to_string(), m.objectives))
+        .collect();
+        markdown.push_str(&roads_markdown(
+            &roads,
+            &training,
+            self.problem.evaluator.stroke_band.map(|v| v * 1e3),
+            &spec.aggregate.label(),
+        ));
         if self.problem.evaluator.scenario.cabin_objective == CabinObjective::Weighted {
             markdown = markdown.replacen(
                 "\n\n",
@@ -160,6 +264,34 @@ impl SuspensionStudy {
             points,
             json,
             markdown,
+            roads,
         }))
+    }
+
+    /// R, O, A, B, C on the training scenarios and on the held-out roads
+    /// (margin 0, no racing: every scenario runs).
+    pub fn point_roads(&self, points: &KeyPoints) -> Result<Vec<PointRoads>> {
+        let named = [
+            ("R", points.r.x),
+            ("O", points.o.x),
+            ("A", points.a.x),
+            ("B", points.b.x),
+            ("C", points.c.x),
+        ];
+        let xs: Vec<[f64; 8]> = named.iter().map(|p| p.1).collect();
+        let truck = &self.problem.evaluator.truck;
+        let training_set = self.training_spec().set;
+        let holdout_set = training_set.with_seeds(self.holdout_seeds.clone());
+        let training = road_summaries(truck, &training_set, &xs)?;
+        let holdout = road_summaries(truck, &holdout_set, &xs)?;
+        Ok(named
+            .iter()
+            .zip(training.into_iter().zip(holdout))
+            .map(|(p, (training, holdout))| PointRoads {
+                point: p.0.to_string(),
+                training,
+                holdout,
+            })
+            .collect())
     }
 }

@@ -1,18 +1,35 @@
 //! Suspension tuning: the paper's multi-objective optimisation of the eight
 //! strut parameters (MODEL.md Section 8, paper Sections 3-4).
 
+mod aggregate;
 mod batch;
 mod campaign;
 mod evaluate;
+mod holdout;
 mod keypoints;
 mod outputs;
 mod problem;
+mod robust;
+mod scenario_set;
 
+pub use aggregate::Aggregate;
 pub use campaign::{KeyPointOutputs, StudyContext, SuspensionStudy, SUSPENSION_PROBLEM};
 pub use evaluate::{
     combine, CabinObjective, DesignOutcome, Evaluator, RunCase, TuningScenario, FAILED_RUN_PENALTY,
     NO_EQUILIBRIUM_PENALTY,
 };
+pub use holdout::{
+    attach_roads, mean_sd, point_roads, road_summaries, roads_markdown, ObjectiveStats, PointRoads,
+    RoadRow, RoadSummary,
+};
 pub use keypoints::{key_points, FrontMember, KeyPoints, PAPER_E, PAPER_TABLE4};
 pub use outputs::{keypoints_json, keypoints_markdown, suspension_columns, TABLE4_ROWS};
 pub use problem::{SuspensionProblem, FAILED_OBJECTIVE, OBJECTIVE_NAMES, STROKE_NAMES};
+pub use robust::{
+    RobustOutcome, RobustSpec, ScenarioEvaluator, ScenarioProblem, ScenarioValue,
+    DEFAULT_ROBUST_MARGIN_MM,
+};
+pub use scenario_set::{
+    check_disjoint, default_holdout_seeds, parse_seeds, seeds_text, ScenarioLabel, ScenarioSet,
+    DEFAULT_HOLDOUT_COUNT, HOLDOUT_FIRST_SEED, MAX_SCENARIOS, MAX_SEEDS,
+};

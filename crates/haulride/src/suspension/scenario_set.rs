@@ -1,0 +1,573 @@
+//! Scenario sets: the product of road realisations (seeds), road levels and
+//! run groups (load, speed, duration) every design of a robust optimisation
+//! is evaluated on, built from a seed list or from a strictly parsed TOML
+//! file (`docs/scenarios.md`).
+//!
+//! One *scenario* is one road (seed and level) with one group of runs whose
+//! objectives are combined as the paper combines its two runs (docs/model.md
+//! Section 8): the paper's own optimisation is the set of one seed, one level
+//! and one group (empty at 30 km/h and loaded at 20 km/h). Every design sees
+//! the same scenarios (common random numbers).
+
+use super::evaluate::{CabinObjective, RunCase, TuningScenario};
+use crate::error::{Error, Result};
+use crate::input::load::LoadCase;
+use crate::input::manoeuvre::Manoeuvres;
+use crate::road::Iso8608Class;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+
+/// Number of held-out roads when none are given.
+pub const DEFAULT_HOLDOUT_COUNT: usize = 20;
+/// First seed of the default held-out roads (seeds already used for
+/// training are skipped).
+pub const HOLDOUT_FIRST_SEED: u64 = 1001;
+/// Most seeds one list may hold.
+pub const MAX_SEEDS: usize = 10_000;
+/// Most scenarios one set may hold.
+pub const MAX_SCENARIOS: usize = 10_000;
+
+/// Parses a seed list: a count `N` (seeds `1..=N`), a range `A-B`
+/// (inclusive) or a comma list `1,5,9`. Duplicates are an error, as is an
+/// empty list; `source` and `key` name the input in errors.
+pub fn parse_seeds(text: &str, source: &str, key: &str) -> Result<Vec<u64>> {
+    let allowed = "must be a count N (seeds 1 to N), a range A-B or a comma list such as 1,5,9, \
+                   with at most 10000 distinct seeds";
+    let bad = || Error::invalid(source, key, text, allowed);
+    let t = text.trim();
+    let num = |s: &str| s.trim().parse::<u64>().map_err(|_| bad());
+    let seeds: Vec<u64> = if t.contains(',') {
+        t.split(',').map(num).collect::<Result<_>>()?
+    } else if let Some((a, b)) = t.split_once('-') {
+        let (a, b) = (num(a)?, num(b)?);
+        if b < a || (b - a) as usize >= MAX_SEEDS {
+            return Err(bad());
+        }
+        (a..=b).collect()
+    } else {
+        let n = num(t)?;
+        if n == 0 || n as usize > MAX_SEEDS {
+            return Err(bad());
+        }
+        (1..=n).collect()
+    };
+    check_seed_list(&seeds, source, key)?;
+    Ok(seeds)
+}
+
+fn check_seed_list(seeds: &[u64], source: &str, key: &str) -> Result<()> {
+    if seeds.is_empty() || seeds.len() > MAX_SEEDS {
+        return Err(Error::invalid(
+            source,
+            key,
+            format!("{} seeds", seeds.len()),
+            "must hold from 1 to 10000 seeds",
+        ));
+    }
+    let mut sorted = seeds.to_vec();
+    sorted.sort_unstable();
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(Error::invalid(
+            source,
+            key,
+            w[0],
+            "seeds must be distinct (this one appears twice)",
+        ));
+    }
+    Ok(())
+}
+
+/// `n` held-out seeds from [`HOLDOUT_FIRST_SEED`] upwards, skipping the
+/// training seeds.
+pub fn default_holdout_seeds(training: &[u64], n: usize) -> Vec<u64> {
+    (HOLDOUT_FIRST_SEED..)
+        .filter(|s| !training.contains(s))
+        .take(n)
+        .collect()
+}
+
+/// Checks that no held-out seed is a training seed.
+pub fn check_disjoint(training: &[u64], holdout: &[u64], key: &str) -> Result<()> {
+    match holdout.iter().find(|s| training.contains(s)) {
+        Some(s) => Err(Error::invalid(
+            "command line",
+            key,
+            s,
+            format!(
+                "held-out seeds must differ from the training seeds ({})",
+                seeds_text(training)
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// A seed list in short form: `1-8`, `1,5,9`.
+pub fn seeds_text(seeds: &[u64]) -> String {
+    let contiguous = seeds.windows(2).all(|w| w[1] == w[0] + 1);
+    match seeds {
+        [] => String::new(),
+        [s] => s.to_string(),
+        [a, .., b] if contiguous => format!("{a}-{b}"),
+        _ => seeds
+            .iter()
+            .map(u64::to_string)
+            .collect::<Vec<_>>()
+            .join(","),
+    }
+}
+
+/// Where one scenario of a set comes from.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioLabel {
+    /// Road seed.
+    pub seed: u64,
+    /// Road level `G_d(n0)` (m^3).
+    pub gd0_m3: f64,
+    /// Index of the run group.
+    pub group: usize,
+}
+
+/// The scenarios of a robust optimisation: every seed x every road level x
+/// every run group, in that nesting order (seeds outermost), which is the
+/// fixed order in which a design meets them.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ScenarioSet {
+    /// Road seeds.
+    pub seeds: Vec<u64>,
+    /// Road levels `G_d(n0)` (m^3).
+    pub road_levels_m3: Vec<f64>,
+    /// Run groups; the runs of one group are combined into one value per
+    /// objective as the paper combines its two runs.
+    pub groups: Vec<Vec<RunCase>>,
+    /// Manoeuvres of every run.
+    pub manoeuvres: Manoeuvres,
+    /// Integration step (s).
+    pub dt_s: f64,
+    /// What objective 1 measures.
+    pub cabin_objective: CabinObjective,
+}
+
+impl ScenarioSet {
+    /// `base`'s road level, runs, manoeuvres, step and cabin objective on
+    /// each of `seeds`.
+    pub fn from_tuning(base: &TuningScenario, seeds: Vec<u64>) -> ScenarioSet {
+        ScenarioSet {
+            seeds,
+            road_levels_m3: vec![base.gd0_m3],
+            groups: vec![base.cases.clone()],
+            manoeuvres: base.manoeuvres,
+            dt_s: base.dt_s,
+            cabin_objective: base.cabin_objective,
+        }
+    }
+
+    /// The paper's scenario on each of `seeds`.
+    pub fn paper(seeds: Vec<u64>) -> ScenarioSet {
+        ScenarioSet::from_tuning(&TuningScenario::default(), seeds)
+    }
+
+    /// The same scenarios on other roads (for held-out validation).
+    pub fn with_seeds(&self, seeds: Vec<u64>) -> ScenarioSet {
+        ScenarioSet {
+            seeds,
+            ..self.clone()
+        }
+    }
+
+    /// Number of scenarios.
+    pub fn len(&self) -> usize {
+        self.seeds.len() * self.road_levels_m3.len() * self.groups.len()
+    }
+
+    /// True when the set holds no scenario.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The scenarios in their fixed order.
+    pub fn scenarios(&self) -> Vec<TuningScenario> {
+        self.labels()
+            .into_iter()
+            .map(|l| TuningScenario {
+                cabin_objective: self.cabin_objective,
+                cases: self.groups[l.group].clone(),
+                gd0_m3: l.gd0_m3,
+                road_seed: l.seed,
+                manoeuvres: self.manoeuvres,
+                dt_s: self.dt_s,
+            })
+            .collect()
+    }
+
+    /// Seed, level and group of each scenario, in the fixed order.
+    pub fn labels(&self) -> Vec<ScenarioLabel> {
+        let mut out = Vec::with_capacity(self.len());
+        for &seed in &self.seeds {
+            for &gd0_m3 in &self.road_levels_m3 {
+                for group in 0..self.groups.len() {
+                    out.push(ScenarioLabel {
+                        seed,
+                        gd0_m3,
+                        group,
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// Checks the set (`source` names it in errors): distinct seeds, at least
+    /// one level and group, every value in range.
+    pub fn validate(&self, source: &str) -> Result<()> {
+        check_seed_list(&self.seeds, source, "seeds")?;
+        if self.road_levels_m3.is_empty() {
+            return Err(Error::invalid(
+                source,
+                "road",
+                "[]",
+                "must name at least one road level",
+            ));
+        }
+        for &g in &self.road_levels_m3 {
+            if !(g.is_finite() && g > 0.0 && g <= 0.1) {
+                return Err(Error::invalid(
+                    source,
+                    "road",
+                    g,
+                    "G_d(n0) must be greater than 0 and at most 0.1 m^3 (class H is 0.0164)",
+                ));
+            }
+        }
+        if self.groups.is_empty() || self.groups.iter().any(|g| g.is_empty()) {
+            return Err(Error::invalid(
+                source,
+                "runs",
+                "[]",
+                "every scenario needs at least one run",
+            ));
+        }
+        for case in self.groups.iter().flatten() {
+            if !(case.speed_kmh.is_finite() && case.speed_kmh > 0.0 && case.speed_kmh <= 100.0) {
+                return Err(Error::invalid(
+                    source,
+                    "speed_kmh",
+                    case.speed_kmh,
+                    "must be greater than 0 and at most 100 km/h",
+                ));
+            }
+            if !(case.duration_s.is_finite() && case.duration_s >= 1.0 && case.duration_s <= 3600.0)
+            {
+                return Err(Error::invalid(
+                    source,
+                    "duration_s",
+                    case.duration_s,
+                    "must be from 1 to 3600 s",
+                ));
+            }
+            if let LoadCase::Payload(kg) = case.load {
+                if !(kg.is_finite() && (0.0..=1.0e6).contains(&kg)) {
+                    return Err(Error::invalid(
+                        source,
+                        "load",
+                        kg / 1000.0,
+                        "a payload must be from 0 to 1000 t",
+                    ));
+                }
+            }
+        }
+        if !(self.dt_s.is_finite() && self.dt_s > 0.0 && self.dt_s <= 0.01) {
+            return Err(Error::invalid(
+                source,
+                "dt_s",
+                self.dt_s,
+                "must be greater than 0 and at most 0.01 s",
+            ));
+        }
+        if self.len() > MAX_SCENARIOS {
+            return Err(Error::invalid(
+                source,
+                "scenarios",
+                self.len(),
+                "seeds x road levels x run groups must be at most 10000",
+            ));
+        }
+        Ok(())
+    }
+
+    /// One line for reports: `8 roads (seeds 1-8) x 1 level x 1 group
+    /// (empty 30 km/h + loaded 20 km/h, 50 s each)`.
+    pub fn describe(&self) -> String {
+        let levels: Vec<String> = self
+            .road_levels_m3
+            .iter()
+            .map(|g| format!("{:.0}e-6 m^3", g * 1e6))
+            .collect();
+        let groups: Vec<String> = self
+            .groups
+            .iter()
+            .map(|g| {
+                g.iter()
+                    .map(|c| format!("{} {:.0} km/h {:.0} s", c.load, c.speed_kmh, c.duration_s))
+                    .collect::<Vec<_>>()
+                    .join(" + ")
+            })
+            .collect();
+        format!(
+            "{} scenarios: {} road{} (seeds {}) x G_d(n0) {} x runs [{}]; manoeuvres {}",
+            self.len(),
+            self.seeds.len(),
+            if self.seeds.len() == 1 { "" } else { "s" },
+            seeds_text(&self.seeds),
+            levels.join(", "),
+            groups.join("; "),
+            self.manoeuvres.label()
+        )
+    }
+
+    /// Reads a scenario file (TOML, `docs/scenarios.md`).
+    pub fn from_file(path: &Path) -> Result<ScenarioSet> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        ScenarioSet::from_toml_str(&text, &path.display().to_string())
+    }
+
+    /// Parses a scenario file's text strictly: unknown keys, wrong types and
+    /// out-of-range values are errors naming `file`, the key and the allowed
+    /// range.
+    pub fn from_toml_str(text: &str, file: &str) -> Result<ScenarioSet> {
+        let raw: RawSet = toml::from_str(text).map_err(|e| Error::Parse {
+            file: file.to_string(),
+            message: e.to_string(),
+        })?;
+        raw.resolve(file)
+    }
+}
+
+/// A number or a string in a TOML file.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum NumOrText {
+    Int(i64),
+    Float(f64),
+    Text(String),
+}
+
+/// The seeds key: a count, a text (`"1-8"`, `"1,5,9"`) or an array.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum RawSeeds {
+    Count(i64),
+    Text(String),
+    List(Vec<i64>),
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRun {
+    load: NumOrText,
+    speed_kmh: f64,
+    duration_s: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSet {
+    seeds: RawSeeds,
+    road: Option<Vec<NumOrText>>,
+    duration_s: Option<f64>,
+    manoeuvres: Option<String>,
+    dt_s: Option<f64>,
+    cabin_objective: Option<String>,
+    runs: Option<Vec<RawRun>>,
+    loads: Option<Vec<NumOrText>>,
+    speeds_kmh: Option<Vec<f64>>,
+}
+
+fn load_of(v: &NumOrText, file: &str) -> Result<LoadCase> {
+    let allowed = "must be \"empty\", \"loaded\" or a payload in tonnes from 0 to 1000";
+    match v {
+        NumOrText::Text(t) => {
+            LoadCase::parse(t).map_err(|_| Error::invalid(file, "load", t, allowed))
+        }
+        NumOrText::Int(i) => {
+            LoadCase::parse(&i.to_string()).map_err(|_| Error::invalid(file, "load", i, allowed))
+        }
+        NumOrText::Float(f) => {
+            LoadCase::parse(&f.to_string()).map_err(|_| Error::invalid(file, "load", f, allowed))
+        }
+    }
+}
+
+fn level_of(v: &NumOrText, file: &str) -> Result<f64> {
+    match v {
+        NumOrText::Text(t) => t.parse::<Iso8608Class>().map(|c| c.gd0_m3()).map_err(|_| {
+            Error::invalid(
+                file,
+                "road",
+                t,
+                "must be an ISO 8608 class letter A-H or G_d(n0) in m^3 (such as 2.0e-3)",
+            )
+        }),
+        NumOrText::Int(i) => Ok(*i as f64),
+        NumOrText::Float(f) => Ok(*f),
+    }
+}
+
+impl RawSet {
+    fn resolve(self, file: &str) -> Result<ScenarioSet> {
+        let paper = TuningScenario::default();
+        let seeds = match self.seeds {
+            RawSeeds::Count(n) if n > 0 => parse_seeds(&n.to_string(), file, "seeds")?,
+            RawSeeds::Count(n) => {
+                return Err(Error::invalid(
+                    file,
+                    "seeds",
+                    n,
+                    "a count must be at least 1",
+                ))
+            }
+            RawSeeds::Text(t) => parse_seeds(&t, file, "seeds")?,
+            RawSeeds::List(l) => {
+                let seeds = l
+                    .iter()
+                    .map(|&s| {
+                        u64::try_from(s).map_err(|_| {
+                            Error::invalid(file, "seeds", s, "seeds are whole numbers from 0")
+                        })
+                    })
+                    .collect::<Result<Vec<u64>>>()?;
+                check_seed_list(&seeds, file, "seeds")?;
+                seeds
+            }
+        };
+        let road_levels_m3 = match &self.road {
+            Some(levels) => levels
+                .iter()
+                .map(|v| level_of(v, file))
+                .collect::<Result<Vec<f64>>>()?,
+            None => vec![paper.gd0_m3],
+        };
+        let duration = self.duration_s.unwrap_or(paper.cases[0].duration_s);
+        let groups: Vec<Vec<RunCase>> =
+            match (&self.runs, &self.loads, &self.speeds_kmh) {
+                (Some(_), Some(_), _) | (Some(_), _, Some(_)) => return Err(Error::invalid(
+                    file,
+                    "runs",
+                    "runs with loads/speeds_kmh",
+                    "give either [[runs]] (combined into one scenario) or loads and speeds_kmh \
+                     (each pair its own scenario), not both",
+                )),
+                (Some(runs), None, None) => vec![runs
+                    .iter()
+                    .map(|r| {
+                        Ok(RunCase {
+                            load: load_of(&r.load, file)?,
+                            speed_kmh: r.speed_kmh,
+                            duration_s: r.duration_s.unwrap_or(duration),
+                        })
+                    })
+                    .collect::<Result<Vec<_>>>()?],
+                (None, Some(loads), Some(speeds)) => {
+                    let loads = loads
+                        .iter()
+                        .map(|l| load_of(l, file))
+                        .collect::<Result<Vec<_>>>()?;
+                    let mut groups = vec![];
+                    for load in loads {
+                        for &speed_kmh in speeds {
+                            groups.push(vec![RunCase {
+                                load,
+                                speed_kmh,
+                                duration_s: duration,
+                            }]);
+                        }
+                    }
+                    groups
+                }
+                (None, Some(_), None) | (None, None, Some(_)) => {
+                    return Err(Error::invalid(
+                        file,
+                        if self.loads.is_some() {
+                            "speeds_kmh"
+                        } else {
+                            "loads"
+                        },
+                        "missing",
+                        "loads and speeds_kmh go together (their product gives the scenarios)",
+                    ))
+                }
+                (None, None, None) => vec![paper
+                    .cases
+                    .iter()
+                    .map(|c| RunCase {
+                        duration_s: duration,
+                        ..*c
+                    })
+                    .collect()],
+            };
+        let manoeuvres = match &self.manoeuvres {
+            Some(m) => Manoeuvres::parse(m).map_err(|_| {
+                Error::invalid(
+                    file,
+                    "manoeuvres",
+                    m,
+                    "must be \"none\", \"standard\" or a comma list of start, brake, lane-change",
+                )
+            })?,
+            None => paper.manoeuvres,
+        };
+        let cabin_objective = match &self.cabin_objective {
+            Some(c) => CabinObjective::parse(c).map_err(|_| {
+                Error::invalid(
+                    file,
+                    "cabin_objective",
+                    c,
+                    "must be \"unweighted\" or \"weighted\"",
+                )
+            })?,
+            None => paper.cabin_objective,
+        };
+        let set = ScenarioSet {
+            seeds,
+            road_levels_m3,
+            groups,
+            manoeuvres,
+            dt_s: self.dt_s.unwrap_or(paper.dt_s),
+            cabin_objective,
+        };
+        set.validate(file)?;
+        Ok(set)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seed_lists() {
+        assert_eq!(parse_seeds("3", "t", "k").unwrap(), vec![1, 2, 3]);
+        assert_eq!(parse_seeds("4-6", "t", "k").unwrap(), vec![4, 5, 6]);
+        assert_eq!(parse_seeds("1,5,9", "t", "k").unwrap(), vec![1, 5, 9]);
+        for bad in ["0", "6-4", "1,1", "a", "", "1-", "-3"] {
+            assert!(parse_seeds(bad, "t", "k").is_err(), "{bad}");
+        }
+        assert_eq!(seeds_text(&[1, 2, 3]), "1-3");
+        assert_eq!(seeds_text(&[1, 5]), "1,5");
+        assert_eq!(
+            default_holdout_seeds(&[1001, 1003], 3),
+            vec![1002, 1004, 1005]
+        );
+    }
+
+    #[test]
+    fn product_order_is_seeds_levels_groups() {
+        let mut set = ScenarioSet::paper(vec![3, 4]);
+        set.road_levels_m3 = vec![1e-3, 2e-3];
+        let l = set.labels();
+        assert_eq!(l.len(), 4);
+        assert_eq!((l[1].seed, l[1].gd0_m3), (3, 2e-3));
+        assert_eq!(l[2].seed, 4);
+        assert_eq!(set.scenarios()[3].road_seed, 4);
+    }
+}
