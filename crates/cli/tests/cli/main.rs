@@ -5,5 +5,6 @@
 mod commands;
 mod common;
 mod optimize;
+mod robust;
 mod study;
 mod wbv;

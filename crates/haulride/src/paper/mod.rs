@@ -33,6 +33,7 @@ pub mod data;
 pub mod figures;
 pub mod pipeline;
 pub mod report;
+pub mod robust;
 pub mod saved;
 pub mod tables;
 pub mod validation;

@@ -35,13 +35,14 @@ pub struct ReportFiles {
 
 /// Stems of every figure file, in report order (the two Pareto figures
 /// need a non-empty front; the others are always drawn).
-pub const FIGURE_STEMS: [&str; 8] = [
+pub const FIGURE_STEMS: [&str; 9] = [
     "road_profiles",
     "road_psd",
     "gas_pressure",
     "pareto_front",
     "pareto_parameters",
     "hypervolume",
+    super::robust::HOLDOUT_STEM,
     "r_vs_o",
     "strut_characteristics",
 ];
@@ -121,6 +122,13 @@ pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
             ],
         );
     }
+    if let Some((svg, caption)) = super::robust::figure(data)? {
+        out.push(StudyFigure {
+            stem: super::robust::HOLDOUT_STEM,
+            svg,
+            caption,
+        });
+    }
     if !data.designs.designs.is_empty() {
         out.push(StudyFigure {
             stem: "r_vs_o",
@@ -159,6 +167,10 @@ fn secs(v: f64) -> String {
     }
 }
 
+fn sc_robust(data: &StudyData) -> Option<crate::suspension::RobustSpec> {
+    data.meta.robust.clone()
+}
+
 fn scenario_text(data: &StudyData) -> String {
     let sc = &data.meta.scenario;
     let runs: Vec<String> = sc
@@ -171,6 +183,17 @@ fn scenario_text(data: &StudyData) -> String {
             )
         })
         .collect();
+    if let Some(r) = &sc_robust(data) {
+        return format!(
+            "robust: {}; objectives aggregated by {}; stroke band held on every scenario with a \
+             {} mm margin; racing {}; dt = {} ms",
+            r.set.describe(),
+            r.aggregate.label(),
+            r.stroke_margin_mm,
+            if r.racing { "on" } else { "off" },
+            r.set.dt_s * 1e3
+        );
+    }
     format!(
         "{}; manoeuvres: {}; road G_d(n0) = {} ({}), seed {}; dt = {} ms",
         runs.join(" and "),
@@ -299,6 +322,13 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
     s.table(table4_paper()?);
     add_figure(s, figs, "pareto_parameters")?;
     add_figure(s, figs, "hypervolume")?;
+
+    let s = r.section("Does the answer hold on other roads?");
+    let holdout = figs
+        .iter()
+        .find(|f| f.stem == super::robust::HOLDOUT_STEM)
+        .map(|f| (f.svg.as_str(), f.caption.as_str()));
+    super::robust::section(s, data, holdout).map_err(report_err)?;
 
     let s = r.section("R against O (paper Figure 5)");
     add_figure(s, figs, "r_vs_o")?;

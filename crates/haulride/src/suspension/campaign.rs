@@ -102,7 +102,9 @@ impl SuspensionStudy {
         let (reference, robust) = match robust {
             Some(spec) => {
                 let ev = ScenarioEvaluator::new(truck, &spec)?;
-                let o = ev.evaluate(&r);
+                // Every scenario, no racing: R is the reference of the
+                // hypervolume frame and of Table 4, infeasible or not.
+                let o = ev.evaluate_exact(&r);
                 let reference = DesignOutcome {
                     x: o.x,
                     objectives: o.objectives,

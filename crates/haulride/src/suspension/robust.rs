@@ -229,9 +229,9 @@ impl ScenarioEvaluator {
             let mut next = Vec::with_capacity(alive.len());
             for (&d, o) in alive.iter().zip(&outs) {
                 let v = self.scenario_value(ev, o);
-                let out = !self.spec.racing || v.violation_m <= 0.0;
+                let stays = !self.spec.racing || v.violation_m <= 0.0;
                 values[d][j] = Some(v);
-                if out {
+                if stays {
                     next.push(d);
                 }
             }

@@ -3,3 +3,4 @@
 //! One test binary for the subject; each file is one part of it.
 
 mod problem;
+mod robust;
