@@ -9,10 +9,15 @@ fn json(text: &str) -> serde_json::Value {
     serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
 }
 
-/// A scenario file of two roads with the paper's runs cut to 4 s.
+/// A scenario file of two roads with the paper's runs cut to 4 s, no
+/// manoeuvres.
 fn short_scenarios(dir: &std::path::Path) -> String {
     let p = dir.join("short.toml");
-    std::fs::write(&p, "seeds = \"1-2\"\nduration_s = 4\n").unwrap();
+    std::fs::write(
+        &p,
+        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
+    )
+    .unwrap();
     p.display().to_string()
 }
 
@@ -51,7 +56,10 @@ fn evaluate_road_seeds_rows_equal_single_road_runs() {
     // The text form prints one row per road and the summary.
     let (code, out, err) = haulride(&["evaluate", "--road-seeds", "3,5"]);
     assert_eq!(code, 0, "{err}");
-    assert!(out.contains("mean ± sd") && out.contains("stroke band"), "{out}");
+    assert!(
+        out.contains("mean ± sd") && out.contains("stroke band"),
+        "{out}"
+    );
 }
 
 #[test]
@@ -88,7 +96,12 @@ fn robust_run_resumes_byte_for_byte_and_ignores_the_thread_count() {
     assert_eq!(code, 130, "{err}");
     let (code, _, err) = haulride(&["optimize", "--resume", part.to_str().unwrap(), "--quiet"]);
     assert_eq!(code, 0, "{err}");
-    for f in ["pareto.csv", "evaluations.csv", "keypoints.json", "keypoints.md"] {
+    for f in [
+        "pareto.csv",
+        "evaluations.csv",
+        "keypoints.json",
+        "keypoints.md",
+    ] {
         let a = read(&full.join(f));
         assert_eq!(a, read(&part.join(f)), "{f} differs after resume");
         assert_eq!(a, read(&one.join(f)), "{f} differs with one thread");
@@ -106,8 +119,18 @@ fn robust_run_resumes_byte_for_byte_and_ignores_the_thread_count() {
     // Held-out seeds must differ from the training seeds.
     let o = dir.join("overlap").display().to_string();
     let (code, _, err) = haulride(&[
-        "optimize", "--scenarios", &sc, "--holdout-seeds", "2-4", "--pop", "8", "--gens", "1",
-        "--out", &o, "--quiet",
+        "optimize",
+        "--scenarios",
+        &sc,
+        "--holdout-seeds",
+        "2-4",
+        "--pop",
+        "8",
+        "--gens",
+        "1",
+        "--out",
+        &o,
+        "--quiet",
     ]);
     assert_eq!(code, 2);
     assert!(err.contains("--holdout-seeds"), "{err}");
@@ -144,7 +167,11 @@ fn eval_batch_writes_one_row_per_design_and_names_bad_cells() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 3);
     assert!(lines[0].starts_with("P_g0f_kpa,"));
-    assert!(lines[0].ends_with("stroke_min_rear_mm,violation_m"), "{}", lines[0]);
+    assert!(
+        lines[0].ends_with("stroke_min_rear_mm,violation_m"),
+        "{}",
+        lines[0]
+    );
     assert!(lines[1].starts_with("2600,1800,5.18,"));
     // A bad cell is named by file, line and column.
     std::fs::write(

@@ -34,7 +34,13 @@ pub fn summaries(data: &StudyData) -> Vec<(&'static str, RoadSummary, RoadSummar
     };
     POINTS
         .iter()
-        .filter_map(|&p| Some((p, point_roads(k, p, "training")?, point_roads(k, p, "holdout")?)))
+        .filter_map(|&p| {
+            Some((
+                p,
+                point_roads(k, p, "training")?,
+                point_roads(k, p, "holdout")?,
+            ))
+        })
         .collect()
 }
 
@@ -59,8 +65,8 @@ pub fn holdout_figure(
     rows: &[(&str, RoadSummary, RoadSummary)],
     training: &[(&str, [f64; 3])],
 ) -> std::result::Result<String, ReportError> {
-    let mut fig = Figure::new("R and O on the held-out roads, one point per road", 2)
-        .panel_size(600, 380);
+    let mut fig =
+        Figure::new("R and O on the held-out roads, one point per road", 2).panel_size(600, 380);
     for (i, (name, unit)) in AXES.iter().enumerate() {
         let mut chart = ScatterChart::new(name)
             .x_axis("Design (1 = R, 2 = O)", "")
@@ -68,7 +74,11 @@ pub fn holdout_figure(
             .x_range(0.5, 2.5)
             .legend(LegendPosition::Above);
         for (k, (p, _, h)) in rows.iter().enumerate() {
-            let ys: Vec<f64> = h.per_scenario.iter().filter_map(|r| r.objectives()[i]).collect();
+            let ys: Vec<f64> = h
+                .per_scenario
+                .iter()
+                .filter_map(|r| r.objectives()[i])
+                .collect();
             let xs: Vec<f64> = (0..ys.len())
                 .map(|j| (k + 1) as f64 + jitter(j, ys.len()))
                 .collect();

@@ -3,6 +3,7 @@
 //! files, and the report's held-out section against keypoints.json.
 
 use haulride::input::design::Design;
+use haulride::input::manoeuvre::Manoeuvres;
 use haulride::input::truck::TruckSpec;
 use haulride::paper::{run_study, Silent, StudySettings};
 use haulride::suspension::{
@@ -25,9 +26,10 @@ fn spec(set: ScenarioSet, margin: f64, racing: bool) -> RobustSpec {
     }
 }
 
-/// The paper's runs shortened to `seconds` on each of `seeds`.
+/// The paper's runs shortened to `seconds` (no manoeuvres) on each of `seeds`.
 fn short_set(seeds: Vec<u64>, seconds: f64) -> ScenarioSet {
     let mut set = ScenarioSet::paper(seeds);
+    set.manoeuvres = Manoeuvres::NONE;
     for c in set.groups.iter_mut().flatten() {
         c.duration_s = seconds;
     }
@@ -59,14 +61,18 @@ fn a_design_infeasible_on_one_scenario_of_many_is_infeasible() {
             road_seed: seed,
             ..TuningScenario::default()
         };
-        Evaluator::new(&truck, &sc).unwrap().evaluate(&SINGLE_ROAD_O)
+        Evaluator::new(&truck, &sc)
+            .unwrap()
+            .evaluate(&SINGLE_ROAD_O)
     };
     let (s1, s2, s3) = (single(1), single(2), single(3));
     assert!(s1.feasible() && s3.feasible() && !s2.feasible());
     for racing in [false, true] {
-        let ev =
-            ScenarioEvaluator::new(&truck, &spec(ScenarioSet::paper(vec![1, 3, 2]), 0.0, racing))
-                .unwrap();
+        let ev = ScenarioEvaluator::new(
+            &truck,
+            &spec(ScenarioSet::paper(vec![1, 3, 2]), 0.0, racing),
+        )
+        .unwrap();
         let o = ev.evaluate(&SINGLE_ROAD_O);
         assert!(!o.feasible());
         // The violation is the worst scenario's, equal to road 2 alone (the
@@ -107,7 +113,10 @@ fn a_design_infeasible_on_one_scenario_of_many_is_infeasible() {
 #[test]
 fn one_scenario_without_margin_is_the_papers_problem() {
     let truck = TruckSpec::cat775();
-    let mut sc = TuningScenario::default();
+    let mut sc = TuningScenario {
+        manoeuvres: Manoeuvres::NONE,
+        ..TuningScenario::default()
+    };
     for c in &mut sc.cases {
         c.duration_s = 6.0;
     }
@@ -130,8 +139,8 @@ fn one_scenario_without_margin_is_the_papers_problem() {
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
     let truck = TruckSpec::cat775();
-    let ev = ScenarioEvaluator::new(&truck, &spec(short_set(vec![4, 5, 6], 5.0), 1.0, true))
-        .unwrap();
+    let ev =
+        ScenarioEvaluator::new(&truck, &spec(short_set(vec![4, 5, 6], 5.0), 1.0, true)).unwrap();
     let xs: Vec<[f64; 8]> = (0..11)
         .map(|i| {
             let t = i as f64 / 10.0;
@@ -154,13 +163,14 @@ fn results_do_not_depend_on_the_thread_count() {
             .unwrap()
             .install(|| ev.evaluate_batch(&xs))
     };
-    let one = run(1);
-    assert_eq!(one, run(2));
-    assert_eq!(one, run(3));
+    // Compared as text: failed designs carry NaN strokes (NaN != NaN), and
+    // the text of an f64 gives back its bits.
+    let one = format!("{:?}", run(1));
+    assert_eq!(one, format!("{:?}", run(2)));
+    assert_eq!(one, format!("{:?}", run(3)));
     // Each design alone gives the same result as in the batch.
-    for (x, o) in xs.iter().zip(&one) {
-        assert_eq!(&ev.evaluate(x), o);
-    }
+    let alone: Vec<_> = xs.iter().map(|x| ev.evaluate(x)).collect();
+    assert_eq!(one, format!("{alone:?}"));
 }
 
 #[test]
@@ -175,11 +185,12 @@ fn held_out_seeds_never_overlap_the_training_seeds() {
     let truck = TruckSpec::cat775();
     let sc = TuningScenario::default();
     let robust = spec(short_set(vec![1, 2], 3.0), 0.0, true);
-    assert!(SuspensionStudy::with_scenarios(&truck, &sc, Some(robust.clone()), Some(vec![2, 9]))
-        .is_err());
+    assert!(
+        SuspensionStudy::with_scenarios(&truck, &sc, Some(robust.clone()), Some(vec![2, 9]))
+            .is_err()
+    );
     assert!(SuspensionStudy::with_scenarios(&truck, &sc, None, Some(vec![1])).is_err());
-    let study =
-        SuspensionStudy::with_scenarios(&truck, &sc, Some(robust.clone()), None).unwrap();
+    let study = SuspensionStudy::with_scenarios(&truck, &sc, Some(robust.clone()), None).unwrap();
     assert_eq!(study.holdout_seeds, default_holdout_seeds(&[1, 2], 20));
     // R (infeasible on every road) is the mean over every road, not cut
     // short by racing.
@@ -189,7 +200,10 @@ fn held_out_seeds_never_overlap_the_training_seeds() {
         .iter()
         .map(|e| e.evaluate(&Design::of_truck(&truck)).objectives[0])
         .collect();
-    assert_eq!(study.reference.objectives[0], (per_road[0] + per_road[1]) / 2.0);
+    assert_eq!(
+        study.reference.objectives[0],
+        (per_road[0] + per_road[1]) / 2.0
+    );
 }
 
 #[test]
@@ -217,12 +231,23 @@ fn scenario_files_are_parsed_strictly() {
         ("seeds = \"3-1\"\n", "seeds"),
         ("seeds = 2\nroad = [\"Q\"]\n", "road"),
         ("seeds = 2\nloads = [\"empty\"]\n", "speeds_kmh"),
-        ("seeds = 2\nloads = [\"heavy\"]\nspeeds_kmh = [20]\n", "load"),
-        ("seeds = 2\nloads = [\"empty\"]\nspeeds_kmh = [0]\n", "speed_kmh"),
+        (
+            "seeds = 2\nloads = [\"heavy\"]\nspeeds_kmh = [20]\n",
+            "load",
+        ),
+        (
+            "seeds = 2\nloads = [\"empty\"]\nspeeds_kmh = [0]\n",
+            "speed_kmh",
+        ),
         ("seeds = [1, 1]\n", "seeds"),
     ] {
-        let err = ScenarioSet::from_toml_str(text, "bad.toml").unwrap_err().to_string();
-        assert!(err.contains("bad.toml") && err.contains(needle), "{text}: {err}");
+        let err = ScenarioSet::from_toml_str(text, "bad.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("bad.toml") && err.contains(needle),
+            "{text}: {err}"
+        );
     }
 }
 
@@ -239,9 +264,10 @@ fn the_reports_held_out_section_equals_keypoints_json() {
     let html = std::fs::read_to_string(&outcome.files.report).unwrap();
     assert!(html.contains("Does the answer hold on other roads?"));
     assert!(dir.join("figures/holdout.svg").exists());
-    let kp: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.join("optimize/keypoints.json")).unwrap())
-            .unwrap();
+    let kp: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("optimize/keypoints.json")).unwrap(),
+    )
+    .unwrap();
     for p in ["R", "O"] {
         let h = point_roads(&kp, p, "holdout").expect("holdout in keypoints.json");
         assert_eq!(h.seeds, vec![21, 22, 23, 24]);
@@ -250,19 +276,28 @@ fn the_reports_held_out_section_equals_keypoints_json() {
         assert_eq!(t.seeds, vec![1, 2, 3]);
         for i in 0..3 {
             let cell = haulride::paper::robust::cell(h.objective(i));
-            assert!(html.contains(&format!("<td>{cell}</td>")), "{p} {i}: {cell}");
+            assert!(
+                html.contains(&format!("<td>{cell}</td>")),
+                "{p} {i}: {cell}"
+            );
             let o = h.objective(i);
-            let range = format!("<td>{:.3} – {:.3}</td>", o.min, o.max);
+            let range = format!(">{:.3} – {:.3}</td>", o.min, o.max);
             assert!(html.contains(&range), "{p} {i}: {range}");
-            let train = kp[p][haulride::suspension::OBJECTIVE_NAMES[i]].as_f64().unwrap();
-            assert!(html.contains(&format!("<td>{train:.3}</td>")));
+            let train = kp[p][haulride::suspension::OBJECTIVE_NAMES[i]]
+                .as_f64()
+                .unwrap();
+            assert!(html.contains(&format!(">{train:.3}</td>")));
             // The statistics are those of the per-road rows.
-            let v: Vec<f64> = h.per_scenario.iter().map(|r| r.objectives()[i].unwrap()).collect();
+            let v: Vec<f64> = h
+                .per_scenario
+                .iter()
+                .map(|r| r.objectives()[i].unwrap())
+                .collect();
             let mean = v.iter().sum::<f64>() / v.len() as f64;
             assert!((o.mean - mean).abs() < 1e-12);
         }
         let band = format!(
-            "<td>{}/{} ({:.0} %)</td>",
+            ">{}/{} ({:.0} %)</td>",
             h.in_band,
             h.scenarios,
             100.0 * h.feasible_fraction
