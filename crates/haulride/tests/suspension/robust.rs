@@ -276,10 +276,7 @@ fn the_reports_held_out_section_equals_keypoints_json() {
         assert_eq!(t.seeds, vec![1, 2, 3]);
         for i in 0..3 {
             let cell = haulride::paper::robust::cell(h.objective(i));
-            assert!(
-                html.contains(&format!("<td>{cell}</td>")),
-                "{p} {i}: {cell}"
-            );
+            assert!(html.contains(&format!(">{cell}</td>")), "{p} {i}: {cell}");
             let o = h.objective(i);
             let range = format!(">{:.3} – {:.3}</td>", o.min, o.max);
             assert!(html.contains(&range), "{p} {i}: {range}");
