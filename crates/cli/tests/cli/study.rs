@@ -71,7 +71,7 @@ fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
 }
 
 /// Each figure and the texts its axes must carry.
-const FIGURES: [(&str, &[&str]); 8] = [
+const FIGURES: [(&str, &[&str]); 9] = [
     (
         "road_profiles",
         &["Time [s]", "Road height [mm]", "left track"],
@@ -117,6 +117,10 @@ const FIGURES: [(&str, &[&str]); 8] = [
     (
         "hypervolume",
         &["Generation [-]", "Hypervolume [-]", "Feasible [%]"],
+    ),
+    (
+        "holdout",
+        &["RMS chassis pitch", "Worst stroke excursion per road"],
     ),
     (
         "r_vs_o",
