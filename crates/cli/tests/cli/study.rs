@@ -303,7 +303,8 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert_eq!(code, 0, "{err}");
     let html = read(&report_path);
     assert!(html.contains("No feasible design was found"));
-    assert_eq!(html.matches("<figure").count(), FIGURES.len() - 2);
+    // No front figures and no held-out figure (no key points).
+    assert_eq!(html.matches("<figure").count(), FIGURES.len() - 3);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
