@@ -3,11 +3,11 @@
 //! after every iteration, Ctrl-C handling and `--resume`.
 
 use crate::common::print_json;
+use crate::error::{CliError, Result};
 use haulride::calibrate::{
     identifiability_markdown, parameters_markdown, residuals_markdown, Calibrator, Checkpoint,
     Ending, Flow,
 };
-use crate::error::{CliError, Result};
 use haulride::error::Error;
 use haulride::input::truck::TruckSpec;
 use std::path::PathBuf;
@@ -71,9 +71,10 @@ pub fn run(a: Args) -> Result<()> {
             (Calibrator::resume(cp)?, dir.clone())
         }
         None => {
-            let path = a.targets.as_ref().ok_or_else(|| {
-                CliError::usage("--targets", "(missing)", "give a target file")
-            })?;
+            let path = a
+                .targets
+                .as_ref()
+                .ok_or_else(|| CliError::usage("--targets", "(missing)", "give a target file"))?;
             let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
             let truck = match &a.truck {
                 Some(p) => TruckSpec::from_file(p)?,

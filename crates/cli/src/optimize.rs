@@ -5,6 +5,7 @@
 use crate::common::{print_json, TruckArgs};
 use crate::error::{CliError, Result};
 use crate::options::CabinChoice;
+use crate::scenarios::ScenarioArgs;
 use haulride::suspension::{
     suspension_columns, CabinObjective, SuspensionStudy, TuningScenario, FAILED_OBJECTIVE,
     SUSPENSION_PROBLEM,
@@ -53,6 +54,8 @@ pub struct Args {
     /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
     #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
     cabin_objective: CabinChoice,
+    #[command(flatten)]
+    scenarios: ScenarioArgs,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -98,6 +101,7 @@ impl Target {
         truck: &TruckArgs,
         road_seed: u64,
         cabin: CabinObjective,
+        scenarios: &ScenarioArgs,
     ) -> Result<Target> {
         if name == SUSPENSION_PROBLEM {
             let t = truck.load()?;
@@ -106,9 +110,14 @@ impl Target {
                 cabin_objective: cabin,
                 ..TuningScenario::default()
             };
-            return Ok(Target::Suspension(Box::new(SuspensionStudy::new(
-                &t, &scenario,
-            )?)));
+            return Ok(Target::Suspension(Box::new(
+                SuspensionStudy::with_scenarios(
+                    &t,
+                    &scenario,
+                    scenarios.spec(&scenario)?,
+                    scenarios.holdout()?,
+                )?,
+            )));
         }
         by_name(name).map(Target::Test).ok_or_else(|| {
             CliError::usage(
@@ -146,7 +155,7 @@ impl Target {
 
     fn problem(&self) -> &dyn Problem {
         match self {
-            Target::Suspension(s) => &s.problem,
+            Target::Suspension(s) => s.optimisation_problem(),
             Target::Test(p) => &**p,
         }
     }
@@ -207,7 +216,7 @@ pub fn run(a: Args) -> Result<()> {
         None => {
             let cabin = CabinObjective::from(a.cabin_objective);
             (
-                Target::build(&a.problem, &a.truck, a.road_seed, cabin)?,
+                Target::build(&a.problem, &a.truck, a.road_seed, cabin, &a.scenarios)?,
                 a.out.clone(),
                 None,
             )
@@ -247,6 +256,9 @@ pub fn run(a: Args) -> Result<()> {
                     threads,
                     dir.display()
                 );
+                if let Target::Suspension(study) = &target {
+                    crate::scenarios::print_training(study);
+                }
             }
             Campaign::start(problem, settings, target.hypervolume_fn())?
         }

@@ -12,42 +12,13 @@ use haulride::suspension::CabinObjective;
 /// `--load`: `empty`, `loaded` (or `full`) or a payload in tonnes from 0 to
 /// 1000 (`32`, `48.5`); case and surrounding whitespace are ignored.
 pub fn load_case(text: &str) -> Result<LoadCase, String> {
-    match text.trim().to_ascii_lowercase().as_str() {
-        "empty" => Ok(LoadCase::Empty),
-        "loaded" | "full" => Ok(LoadCase::Loaded),
-        other => match other.parse::<f64>() {
-            Ok(t) if t.is_finite() && (0.0..=1000.0).contains(&t) => {
-                Ok(LoadCase::Payload(t * 1000.0))
-            }
-            _ => Err("must be `empty`, `loaded` or a payload in tonnes from 0 to 1000".into()),
-        },
-    }
+    text.parse().map_err(|e: &str| e.to_string())
 }
 
 /// `--manoeuvres`: `none`, `standard` (or `all`: start, lane change and
 /// brake), or a comma list of `start`, `brake`, `lane-change`.
 pub fn manoeuvres(text: &str) -> Result<Manoeuvres, String> {
-    let t = text.trim().to_ascii_lowercase();
-    match t.as_str() {
-        "none" => return Ok(Manoeuvres::NONE),
-        "standard" | "all" => return Ok(Manoeuvres::STANDARD),
-        _ => {}
-    }
-    let mut m = Manoeuvres::NONE;
-    for part in t.split(',') {
-        match part.trim() {
-            "start" => m.start = true,
-            "brake" => m.brake = true,
-            "lane-change" | "lane" | "lanechange" => m.lane_change = true,
-            _ => {
-                return Err(
-                    "must be `none`, `standard`, or a comma list of start, brake, lane-change"
-                        .into(),
-                )
-            }
-        }
-    }
-    Ok(m)
+    text.parse().map_err(|e: &str| e.to_string())
 }
 
 /// `--road-class`: an ISO 8608 class letter A..H, case-insensitive.

@@ -199,9 +199,7 @@ pub fn run(a: Args) -> Result<()> {
     std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
     haulride_io::write_atomic(a.out.join("sweep.csv"), to_csv(&cells).as_bytes())?;
     haulride_io::write_json(a.out.join("sweep.json"), &report)?;
-    let svg = heat_map(&spec, &cells)
-        .to_svg()
-        .map_err(Error::Plot)?;
+    let svg = heat_map(&spec, &cells).to_svg().map_err(Error::Plot)?;
     haulride_io::write_atomic(a.out.join("sweep.svg"), svg.as_bytes())?;
     if a.json {
         return print_json(&report);

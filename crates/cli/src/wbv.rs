@@ -1,13 +1,13 @@
 //! `haulride wbv`: ISO 2631-1 evaluation of a measured acceleration log.
 
 use crate::common::{positive, print_json, WbvArgs};
+use crate::error::{CliError, Result};
 use haulride::comfort::triaxial::K_HEALTH;
 use haulride::comfort::{
     evaluate, evaluate_triaxial, motion_sickness, read_log, spinal_dose_vertical, ComfortError,
     LifetimeExposure, MotionSickness, SpinalDose, TimeBase, TriaxialEvaluation, WbvSummary,
     Weighting,
 };
-use crate::error::{CliError, Result};
 use serde::Serialize;
 use std::path::PathBuf;
 

@@ -7,5 +7,6 @@ mod commands;
 mod common;
 mod exposure;
 mod optimize;
+mod robust;
 mod study;
 mod wbv;

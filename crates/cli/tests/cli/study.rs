@@ -71,7 +71,7 @@ fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
 }
 
 /// Each figure and the texts its axes must carry.
-const FIGURES: [(&str, &[&str]); 8] = [
+const FIGURES: [(&str, &[&str]); 9] = [
     (
         "road_profiles",
         &["Time [s]", "Road height [mm]", "left track"],
@@ -117,6 +117,10 @@ const FIGURES: [(&str, &[&str]); 8] = [
     (
         "hypervolume",
         &["Generation [-]", "Hypervolume [-]", "Feasible [%]"],
+    ),
+    (
+        "holdout",
+        &["RMS chassis pitch", "Worst stroke excursion per road"],
     ),
     (
         "r_vs_o",
@@ -299,7 +303,8 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert_eq!(code, 0, "{err}");
     let html = read(&report_path);
     assert!(html.contains("No feasible design was found"));
-    assert_eq!(html.matches("<figure").count(), FIGURES.len() - 2);
+    // No front figures and no held-out figure (no key points).
+    assert_eq!(html.matches("<figure").count(), FIGURES.len() - 3);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -36,6 +36,27 @@ impl fmt::Display for LoadCase {
     }
 }
 
+/// The words of the file formats (scenario and target files) and of the
+/// front ends: `empty`, `loaded` (or `full`) or a payload in tonnes from 0
+/// to 1000 (`32`, `48.5`); case and surrounding whitespace are ignored. The
+/// error is what is allowed.
+impl std::str::FromStr for LoadCase {
+    type Err = &'static str;
+
+    fn from_str(text: &str) -> std::result::Result<LoadCase, Self::Err> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "empty" => Ok(LoadCase::Empty),
+            "loaded" | "full" => Ok(LoadCase::Loaded),
+            other => match other.parse::<f64>() {
+                Ok(t) if t.is_finite() && (0.0..=1000.0).contains(&t) => {
+                    Ok(LoadCase::Payload(t * 1000.0))
+                }
+                _ => Err("must be `empty`, `loaded` or a payload in tonnes from 0 to 1000"),
+            },
+        }
+    }
+}
+
 /// Mass, CG and inertias of the chassis with its payload (MODEL.md
 /// Section 5, parallel-axis theorem).
 #[derive(Clone, Copy, Debug, PartialEq)]

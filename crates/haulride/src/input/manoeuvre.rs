@@ -19,6 +19,36 @@ pub struct Manoeuvres {
     pub lane_change: bool,
 }
 
+/// The words of the file formats and front ends: `none`, `standard` (or
+/// `all`: start, lane change and brake), or a comma list of `start`,
+/// `brake`, `lane-change`. The error is what is allowed.
+impl std::str::FromStr for Manoeuvres {
+    type Err = &'static str;
+
+    fn from_str(text: &str) -> std::result::Result<Manoeuvres, Self::Err> {
+        let t = text.trim().to_ascii_lowercase();
+        match t.as_str() {
+            "none" => return Ok(Manoeuvres::NONE),
+            "standard" | "all" => return Ok(Manoeuvres::STANDARD),
+            _ => {}
+        }
+        let mut m = Manoeuvres::NONE;
+        for part in t.split(',') {
+            match part.trim() {
+                "start" => m.start = true,
+                "brake" => m.brake = true,
+                "lane-change" | "lane" | "lanechange" => m.lane_change = true,
+                _ => {
+                    return Err(
+                        "must be `none`, `standard`, or a comma list of start, brake, lane-change",
+                    )
+                }
+            }
+        }
+        Ok(m)
+    }
+}
+
 impl Manoeuvres {
     /// None: constant speed from `t = 0` (the validation scenario).
     pub const NONE: Manoeuvres = Manoeuvres {

@@ -39,6 +39,20 @@ pub enum CabinObjective {
     Weighted,
 }
 
+/// The words of the file formats and front ends: `unweighted` or
+/// `weighted`. The error is what is allowed.
+impl std::str::FromStr for CabinObjective {
+    type Err = &'static str;
+
+    fn from_str(text: &str) -> std::result::Result<CabinObjective, Self::Err> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "unweighted" => Ok(CabinObjective::Unweighted),
+            "weighted" => Ok(CabinObjective::Weighted),
+            _ => Err("must be `unweighted` (the paper's RMS at the cabin CG) or `weighted` (ISO 2631-1 Wk a_w at the seat)"),
+        }
+    }
+}
+
 /// The optimisation scenario.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TuningScenario {
