@@ -36,7 +36,7 @@ struct StaticTyre {
 
 #[derive(Serialize)]
 struct Static {
-    /// Positions by DOF name (m, rad), MODEL.md reference frame.
+    /// Positions by DOF name (m, rad), docs/model.md reference frame.
     positions: BTreeMap<&'static str, f64>,
     struts: Vec<StaticStrut>,
     tyres: Vec<StaticTyre>,

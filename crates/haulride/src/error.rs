@@ -37,10 +37,10 @@ pub enum Error {
         /// The operating-system error.
         source: std::io::Error,
     },
-    /// No static equilibrium exists for this truck and load (MODEL.md Section 6).
+    /// No static equilibrium exists for this truck and load (docs/model.md Section 6).
     #[error("no static equilibrium: {0}")]
     Equilibrium(String),
-    /// The integration produced a non-finite state (MODEL.md Section 11):
+    /// The integration produced a non-finite state (docs/model.md Section 11):
     /// the time step is too long for the model's fastest motion, or the
     /// truck's parameters drive it unstable.
     #[error(
@@ -53,7 +53,7 @@ pub enum Error {
         time_s: f64,
         /// State index (0..20).
         dof: usize,
-        /// MODEL.md name of that state.
+        /// docs/model.md name of that state.
         dof_name: String,
     },
     /// A scenario that cannot be run as asked (road too short, duration too short, ...).

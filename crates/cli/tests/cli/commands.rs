@@ -17,7 +17,7 @@ fn params_json_has_the_model_symbols_and_the_equilibrium() {
     ] {
         assert!(v[key].is_number(), "missing {key}");
     }
-    // Loaded chassis = empty chassis + rated payload (MODEL.md Section 5).
+    // Loaded chassis = empty chassis + rated payload (docs/model.md Section 5).
     let t = haulride::input::truck::TruckSpec::cat775();
     let m_b = t.chassis.m_b0_kg + t.payload.m_p_kg;
     assert!((v["m_b"].as_f64().unwrap() - m_b).abs() < 1e-6);

@@ -1,4 +1,4 @@
-//! The eight strut parameters of the optimisation (MODEL.md Section 8, paper
+//! The eight strut parameters of the optimisation (docs/model.md Section 8, paper
 //! Section 3.2) as a design: read from JSON, applied to a truck.
 
 use crate::error::{Error, Result};

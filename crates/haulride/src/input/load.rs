@@ -1,4 +1,4 @@
-//! Load cases (MODEL.md Section 5): empty, loaded with the rated payload, or
+//! Load cases (docs/model.md Section 5): empty, loaded with the rated payload, or
 //! any payload in tonnes.
 
 use serde::{Deserialize, Serialize};
@@ -57,7 +57,7 @@ impl std::str::FromStr for LoadCase {
     }
 }
 
-/// Mass, CG and inertias of the chassis with its payload (MODEL.md
+/// Mass, CG and inertias of the chassis with its payload (docs/model.md
 /// Section 5, parallel-axis theorem).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[allow(non_snake_case)]
@@ -78,7 +78,7 @@ pub struct SprungBody {
 ///
 /// `I_bx = I_bx0 + m_b0 (h_b0-h_b)^2 + m_p (w_p^2+t_p^2)/12 + m_p (h_p-h_b)^2`,
 /// `I_by = I_by0 + m_b0 ((X_b0-X_b)^2+(h_b0-h_b)^2) + m_p (l_p^2+t_p^2)/12
-///        + m_p ((X_p-X_b)^2+(h_p-h_b)^2)` (MODEL.md Section 5).
+///        + m_p ((X_p-X_b)^2+(h_p-h_b)^2)` (docs/model.md Section 5).
 pub fn combine(
     chassis: &crate::input::truck::Chassis,
     payload: &crate::input::truck::Payload,

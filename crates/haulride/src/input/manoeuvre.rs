@@ -1,4 +1,4 @@
-//! Driving manoeuvres (MODEL.md Section 4, paper Section 4): start from
+//! Driving manoeuvres (docs/model.md Section 4, paper Section 4): start from
 //! rest, braking to rest and a lane change, as longitudinal and lateral
 //! accelerations with the speed and distance in closed form.
 

@@ -1,4 +1,4 @@
-//! The one right-hand side of the 10-DOF equations of motion (MODEL.md
+//! The one right-hand side of the 10-DOF equations of motion (docs/model.md
 //! Sections 2-4), generic over the lane type [`Lanes`]: one design with
 //! `V = f64` (what [`Model::forces`] and [`Model::accelerations`] run) or
 //! several designs side by side in structure-of-arrays form (the
@@ -48,7 +48,7 @@ pub struct LaneForces<V> {
     pub mount: [V; 4],
 }
 
-/// Per-strut force-element constants of every lane (MODEL.md 3.2).
+/// Per-strut force-element constants of every lane (docs/model.md Section 3.2).
 #[derive(Clone, Copy, Debug, Default)]
 struct StrutLanes {
     /// `P_g0` (Pa).
@@ -311,7 +311,7 @@ impl BatchModel {
         self.accelerations_of(&self.generalised_forces(&f, a))
     }
 
-    /// Every force element of the lanes at states `y` (MODEL.md Section 3).
+    /// Every force element of the lanes at states `y` (docs/model.md Section 3).
     #[inline(always)]
     pub fn forces<V: Lanes>(&self, y: &[V; N_STATE], road: &RoadInput) -> LaneForces<V> {
         if self.seven_fifths() {
@@ -355,7 +355,7 @@ impl BatchModel {
             tyre: [zero; 6],
             mount: [zero; 4],
         };
-        // A body point `(x, y)` moves by `(z + x theta) + y phi` (MODEL.md
+        // A body point `(x, y)` moves by `(z + x theta) + y phi` (docs/model.md
         // Section 1). The struts and mounts come in pairs with one `x`
         // (front, rear) or one `y` (left, right), so the partial sums and
         // products of a pair are formed once: the same values, fewer
@@ -452,7 +452,7 @@ impl BatchModel {
     }
 
     /// Generalised forces (N, N m) in DOF order for the element forces `f`
-    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4).
+    /// and the manoeuvre `a`, gravity included (d'Alembert, docs/model.md Sections 2-4).
     #[inline(always)]
     pub fn generalised_forces<V: Lanes>(&self, f: &LaneForces<V>, a: &Inertial) -> [V; N_DOF] {
         let zero = V::splat(0.0);
@@ -592,7 +592,7 @@ fn point<V: Lanes>(z: V, theta: V, phi: V, x: [f64; 2], y: [f64; 2]) -> [V; 4] {
     [zx[0] + py[0], zx[0] + py[1], zx[1] + py[0], zx[1] + py[1]]
 }
 
-/// Tyre force `max(0, k_t d + c_t d_dot)` (MODEL.md 3.1).
+/// Tyre force `max(0, k_t d + c_t d_dot)` (docs/model.md Section 3.1).
 #[inline(always)]
 fn tyre_force<V: Lanes>(d: V, dd: V, k: f64, c: f64) -> V {
     (d * k + dd * c).max(V::splat(0.0))

@@ -1,9 +1,9 @@
-//! The 10-DOF equations of motion (MODEL.md Sections 1-4) of one truck in
+//! The 10-DOF equations of motion (docs/model.md Sections 1-4) of one truck in
 //! one load case: geometry and force elements precomputed from [`Params`].
 //! The right-hand side is the generic kernel of [`super::batch`], run here
 //! with one `f64` lane.
 //!
-//! State order (MODEL.md Section 2): `q = [z_c, phi_c, theta_c, z_b, phi_b,
+//! State order (docs/model.md Section 2): `q = [z_c, phi_c, theta_c, z_b, phi_b,
 //! theta_b, z_af1, z_af2, z_ar, phi_ar]`, state `y = [q, q_dot]`.
 
 use super::batch::{BatchModel, LaneForces};
@@ -17,13 +17,13 @@ pub const N_STATE: usize = 20;
 /// State vector type.
 pub type State = [f64; N_STATE];
 
-/// MODEL.md names of the ten DOFs, in state order.
+/// docs/model.md names of the ten DOFs, in state order.
 pub const DOF_NAMES: [&str; N_DOF] = [
     "z_c", "phi_c", "theta_c", "z_b", "phi_b", "theta_b", "z_af1", "z_af2", "z_ar", "phi_ar",
 ];
 /// Strut names in order.
 pub const STRUT_NAMES: [&str; 4] = ["FL", "FR", "RL", "RR"];
-/// Tyre names in order (MODEL.md 3.1 contact points 1-6).
+/// Tyre names in order (docs/model.md Section 3.1 contact points 1-6).
 pub const TYRE_NAMES: [&str; 6] = ["FL", "FR", "RLo", "RLi", "RRi", "RRo"];
 
 /// Name of state index `i` (`z_c`, ..., `phi_ar_dot`).
@@ -37,7 +37,7 @@ pub fn state_name(i: usize) -> String {
 
 /// Road heights and rates under the tyres at one instant: the left and right
 /// tracks under the front axle and under the rear axle (the inner and outer
-/// tyre of a rear side share their track, MODEL.md Section 7).
+/// tyre of a rear side share their track, docs/model.md Section 7).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RoadInput {
     /// Heights `[front-left, front-right, rear-left, rear-right]` (m).
@@ -46,7 +46,7 @@ pub struct RoadInput {
     pub q_dot: [f64; 4],
 }
 
-/// Inertial excitation of a manoeuvre (MODEL.md Section 4).
+/// Inertial excitation of a manoeuvre (docs/model.md Section 4).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Inertial {
     /// Longitudinal acceleration `a_x`, forward positive (m/s^2).
@@ -213,7 +213,7 @@ impl Model {
     }
 
     /// Moves every bump stop to `s_max` (m): the optimisation puts them at
-    /// the upper bound of its stroke constraint (MODEL.md 3.2 item 3).
+    /// the upper bound of its stroke constraint (docs/model.md Section 3.2 item 3).
     pub fn with_bump_stops_at(mut self, s_max: f64) -> Model {
         for s in &mut self.stop {
             s.s_max = s_max;
@@ -249,19 +249,19 @@ impl Model {
     }
 
     /// Every force element at state `y` with road input `road`
-    /// (MODEL.md Section 3), from the generic kernel.
+    /// (docs/model.md Section 3), from the generic kernel.
     pub fn forces(&self, y: &State, road: &RoadInput) -> Forces {
         Forces::from(&self.kernel().forces::<f64>(y, road))
     }
 
     /// Generalised forces (N, N m) in DOF order for the element forces `f`
-    /// and the manoeuvre `a`, gravity included (d'Alembert, MODEL.md 2-4),
+    /// and the manoeuvre `a`, gravity included (d'Alembert, docs/model.md Sections 2-4),
     /// from the generic kernel.
     pub fn generalised_forces(&self, f: &Forces, a: &Inertial) -> [f64; N_DOF] {
         self.kernel().generalised_forces::<f64>(&f.lanes(), a)
     }
 
-    /// Accelerations `q_ddot` at state `y` (MODEL.md Sections 2-4).
+    /// Accelerations `q_ddot` at state `y` (docs/model.md Sections 2-4).
     pub fn accelerations(&self, y: &State, road: &RoadInput, a: &Inertial) -> [f64; N_DOF] {
         let mut stroke = [0.0; 4];
         self.kernel().accelerations::<f64>(y, road, a, &mut stroke)
@@ -283,7 +283,7 @@ impl Model {
     }
 
     /// Vertical displacement of the cabin point `(x, y)` (cabin frame) for
-    /// positions `q`: `z_c + x*theta_c + y*phi_c` (MODEL.md Section 1).
+    /// positions `q`: `z_c + x*theta_c + y*phi_c` (docs/model.md Section 1).
     pub fn cabin_point(&self, q: &[f64], x: f64, y: f64) -> f64 {
         q[0] + x * q[2] + y * q[1]
     }

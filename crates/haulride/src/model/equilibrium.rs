@@ -1,4 +1,4 @@
-//! Static equilibrium (MODEL.md Section 6): all ten accelerations zero at
+//! Static equilibrium (docs/model.md Section 6): all ten accelerations zero at
 //! rest on a flat road with no manoeuvre, by Newton's method on the ten
 //! positions with a finite-difference Jacobian and step halving.
 

@@ -1,12 +1,12 @@
 //! The fully resolved parameters of one load case in SI units, keyed by the
-//! MODEL.md symbols. This is the one place where the truck file's
+//! docs/model.md symbols. This is the one place where the truck file's
 //! engineering units (kPa, L, mm) are converted.
 
 use crate::input::load::{combine, LoadCase};
 use crate::input::truck::{StrutSpec, TruckSpec};
 use serde::Serialize;
 
-/// Gravitational acceleration `g` (m/s^2, MODEL.md Section 1).
+/// Gravitational acceleration `g` (m/s^2, docs/model.md Section 1).
 pub const G: f64 = 9.81;
 
 /// One axle's strut in SI units (paper Table 2).
@@ -141,7 +141,7 @@ pub struct Params {
 }
 
 impl Params {
-    /// Resolves `truck` for `load` (MODEL.md Sections 5 and 10).
+    /// Resolves `truck` for `load` (docs/model.md Sections 5 and 10).
     pub fn new(truck: &TruckSpec, load: LoadCase) -> Params {
         let m_p = load.payload_kg(truck.payload.m_p_kg);
         let body = combine(&truck.chassis, &truck.payload, m_p);

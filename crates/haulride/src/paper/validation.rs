@@ -43,7 +43,7 @@ pub struct ValidationCase {
     pub struts: Vec<ValidationStrut>,
 }
 
-/// The validation scenario's definition (MODEL.md Section 8).
+/// The validation scenario's definition (docs/model.md Section 8).
 #[derive(Clone, Copy, Debug)]
 pub struct ValidationScenario {
     /// Duration of each run (s).

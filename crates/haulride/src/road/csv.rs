@@ -1,4 +1,4 @@
-//! CSV import and export of two-track profiles (MODEL.md Section 7).
+//! CSV import and export of two-track profiles (docs/model.md Section 7).
 //!
 //! Format: a header line `distance_m,left_m,right_m`, then one row per sample
 //! with the distance along the road (m) and both track heights (m). Blank

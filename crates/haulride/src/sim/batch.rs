@@ -1,5 +1,5 @@
 //! The optimisation's fast path: several designs integrated together by
-//! the one time loop of [`super::rk4`] (MODEL.md Section 11), keeping only
+//! the one time loop of [`super::rk4`] (docs/model.md Section 11), keeping only
 //! what [`crate::suspension::combine`] needs.
 //!
 //! - The road and manoeuvre inputs of a run depend only on time, so they

@@ -31,7 +31,7 @@ use crate::model::{Equilibrium, Forces, Model, RoadInput, State, N_DOF};
 use crate::road::RoadProfile;
 use rk4::{Drive, LaneObserver, LaneStep};
 
-/// Default integration step (s), MODEL.md Section 11.
+/// Default integration step (s), docs/model.md Section 11.
 pub const DEFAULT_DT: f64 = 1e-3;
 
 /// Sees the state at every integration step `t_n = n*dt`, `n = 0..=N`.
@@ -63,7 +63,7 @@ pub struct StepView<'a> {
 }
 
 /// Road heights and rates under the axles at distance `s` and speed `v`:
-/// front tyres read `S`, rear tyres `S - L` (MODEL.md Section 7).
+/// front tyres read `S`, rear tyres `S - L` (docs/model.md Section 7).
 #[inline(always)]
 pub fn road_input(road: &RoadProfile, wheelbase: f64, s: f64, v: f64) -> RoadInput {
     let f = road.sample(s);

@@ -6,7 +6,7 @@ use super::{Observer, StepView};
 use crate::model::{DOF_NAMES, N_DOF, STRUT_NAMES, TYRE_NAMES};
 use serde::Serialize;
 
-/// Recorded signals, relative to the static equilibrium where MODEL.md
+/// Recorded signals, relative to the static equilibrium where docs/model.md
 /// Section 1 asks for it (DOF positions), absolute for strokes, pressures
 /// and forces.
 #[derive(Clone, Debug, Default, Serialize)]

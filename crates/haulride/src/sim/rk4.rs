@@ -1,4 +1,4 @@
-//! The one time loop (MODEL.md Section 11): fixed-step classical
+//! The one time loop (docs/model.md Section 11): fixed-step classical
 //! Runge-Kutta 4 over the generic right-hand side of
 //! [`crate::model::batch`], for any lane type: one run with `V = f64`
 //! ([`super::integrate`], [`super::scenario::Prepared::run`], the

@@ -12,7 +12,7 @@ use crate::sim::{integrate_lane, LaneStats, Recorder, ScalarObserver, Statistics
 
 /// The paper's road level `G_d(n0) = 2000e-6 m^3` (Section 2.4).
 pub const PAPER_GD0: f64 = 2000e-6;
-/// Default road length (m), MODEL.md Section 7.
+/// Default road length (m), docs/model.md Section 7.
 pub const DEFAULT_ROAD_LENGTH: f64 = 1000.0;
 
 /// A truck model in one load case at its static equilibrium.
@@ -78,7 +78,7 @@ impl Prepared {
 }
 
 /// The generated road for `truck`: level `gd0` (m^3), `seed`, at least
-/// `length` metres (track width `B = 2*b_tf`, MODEL.md Section 7).
+/// `length` metres (track width `B = 2*b_tf`, docs/model.md Section 7).
 pub fn generated_road(truck: &TruckSpec, gd0: f64, seed: u64, length: f64) -> Result<RoadProfile> {
     RoadSource::Generated { gd0_m3: gd0, seed }.profile(truck, length)
 }

@@ -1,5 +1,5 @@
 //! Running statistics of a run, accumulated step by step without storing
-//! signals: the objectives of MODEL.md Section 8 and the summary's figures.
+//! signals: the objectives of docs/model.md Section 8 and the summary's figures.
 //! One accumulator, [`LaneStats`], generic over the lane type: one run
 //! (`f64`, every figure) or the optimisation's lanes (the figures of the
 //! objectives only), with the streaming ISO 2631-1 seat filter
@@ -13,7 +13,7 @@ use crate::model::{N_DOF, N_STATE};
 /// Integrals and extremes over one run (trapezoid rule in time).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Statistics {
-    /// Static positions the angles are measured from (MODEL.md Section 1).
+    /// Static positions the angles are measured from (docs/model.md Section 1).
     pub q_static: [f64; N_DOF],
     /// Seat point in the cabin frame `(x, y)` (m).
     pub seat: (f64, f64),
@@ -93,7 +93,7 @@ impl Statistics {
 pub const MAX_SECTIONS: usize = 6;
 
 /// An ISO 2631-1 weighting filter ([`WeightingFilter`]) run on the fly on
-/// the seat acceleration at every step (MODEL.md Section 9), lane by lane,
+/// the seat acceleration at every step (docs/model.md Section 9), lane by lane,
 /// with the arithmetic of [`WeightingFilter::process`]: the gain, then the
 /// biquads in transposed direct form II.
 #[derive(Clone, Debug, PartialEq)]
@@ -277,7 +277,7 @@ impl<V: Lanes, I, const FULL: bool> LaneObserver<V, I> for LaneStats<'_, V, FULL
         let a = s.accel;
         self.duration += w;
         self.int_cabin_acc2 = self.int_cabin_acc2 + a[0] * w * a[0];
-        // z_ddot_c + x theta_ddot_c + y phi_ddot_c at the seat (MODEL.md
+        // z_ddot_c + x theta_ddot_c + y phi_ddot_c at the seat (docs/model.md
         // Section 1).
         let seat = a[0] + a[2] * self.seat.0 + a[1] * self.seat.1;
         if FULL {

@@ -1,6 +1,6 @@
 //! The summary of one run: what `simulate` prints and writes to
 //! `summary.json`. Angles and accelerations are about the static
-//! equilibrium (MODEL.md Section 1).
+//! equilibrium (docs/model.md Section 1).
 
 use super::Statistics;
 use crate::model::{Equilibrium, STRUT_NAMES, TYRE_NAMES};
@@ -66,7 +66,7 @@ pub struct Summary {
     pub chassis_heave_rms_mm: f64,
     /// Struts FL, FR, RL, RR.
     pub struts: Vec<StrutSummary>,
-    /// Tyres in MODEL.md order.
+    /// Tyres in docs/model.md order.
     pub tyres: Vec<TyreSummary>,
 }
 

@@ -1,4 +1,4 @@
-//! One design through the paper's optimisation scenario (MODEL.md Section 8,
+//! One design through the paper's optimisation scenario (docs/model.md Section 8,
 //! paper Sections 3-4): the empty truck at 30 km/h and the loaded truck at
 //! 20 km/h, 50 s each with start, lane change and brake, on one road
 //! realisation shared by every design; objectives combined over both runs.
@@ -35,7 +35,7 @@ pub enum CabinObjective {
     Unweighted,
     /// RMS of the ISO 2631-1 `Wk`-weighted vertical acceleration at the
     /// driver seat point, i.e. the `a_w` the standard's health evaluation
-    /// uses (MODEL.md Section 9).
+    /// uses (docs/model.md Section 9).
     Weighted,
 }
 

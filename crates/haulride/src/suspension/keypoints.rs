@@ -1,5 +1,5 @@
 //! The key designs of the paper's Table 4 on a final non-dominated set
-//! (MODEL.md Section 8): R the reference, E the ideal point, O the member
+//! (docs/model.md Section 8): R the reference, E the ideal point, O the member
 //! nearest E with each objective scaled by its range over the set, and A, B,
 //! C the members with the least objective 1, 2, 3.
 

@@ -1,4 +1,4 @@
-//! The seat point of the whole-body vibration evaluation (MODEL.md
+//! The seat point of the whole-body vibration evaluation (docs/model.md
 //! Sections 1 and 9): its signal is `z_ddot_c + x*theta_ddot_c +
 //! y*phi_ddot_c`, and moving it changes the seat figures but never the
 //! cabin-CG ones.
@@ -48,7 +48,7 @@ fn the_seat_signal_is_heave_plus_pitch_and_roll_lever_arms() {
     assert_eq!(s.seat_accel.len(), s.q_ddot.len());
     assert_eq!(s.cabin_accel.len(), s.q_ddot.len());
     for (k, a) in s.q_ddot.iter().enumerate() {
-        // DOF order (MODEL.md 2): 0 z_c, 1 phi_c, 2 theta_c.
+        // DOF order (docs/model.md Section 2): 0 z_c, 1 phi_c, 2 theta_c.
         let expected = a[0] + x * a[2] + y * a[1];
         assert!((s.seat_accel[k] - expected).abs() <= 1e-12 * (1.0 + expected.abs()));
         assert_eq!(s.cabin_accel[k], a[0]);

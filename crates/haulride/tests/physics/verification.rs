@@ -1,4 +1,4 @@
-//! Verification of the equations of motion (MODEL.md Sections 2-6, 11):
+//! Verification of the equations of motion (docs/model.md Sections 2-6, 11):
 //! static equilibrium residual, energy conservation with damping off,
 //! generalised forces against the potential energy, sign conventions of the
 //! manoeuvre loads, symmetry, and RK4 time-step convergence.
@@ -217,7 +217,7 @@ fn a_symmetric_truck_on_a_symmetric_road_does_not_roll() {
 
 #[test]
 fn halving_the_step_changes_the_outputs_by_less_than_half_a_percent() {
-    // The optimisation scenario (MODEL.md 8): 50 s with start, lane change
+    // The optimisation scenario (docs/model.md Section 8): 50 s with start, lane change
     // and brake, empty at 30 km/h and loaded at 20 km/h.
     let truck = TruckSpec::cat775();
     let road = generated_road(&truck, PAPER_GD0, 1, 1000.0).unwrap();

@@ -1,4 +1,4 @@
-//! CSV export and import of road profiles (MODEL.md Section 7).
+//! CSV export and import of road profiles (docs/model.md Section 7).
 
 use std::path::PathBuf;
 

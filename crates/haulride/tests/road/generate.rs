@@ -1,5 +1,5 @@
 //! Generation of a random road: FFT against the direct sum of paper Eq. (13),
-//! fade-in, reproducibility (MODEL.md Section 7).
+//! fade-in, reproducibility (docs/model.md Section 7).
 
 use haulride::road::{fade_in_factor, generate, harmonics, RoadError, RoadSpec};
 use haulride_optim::rng::Rng;

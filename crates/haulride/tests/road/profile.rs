@@ -1,4 +1,4 @@
-//! The profile reader used in the simulator's hot loop (MODEL.md Section 7).
+//! The profile reader used in the simulator's hot loop (docs/model.md Section 7).
 
 use haulride::road::{generate, RoadError, RoadProfile, RoadSpec, TrackSample};
 

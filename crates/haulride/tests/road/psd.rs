@@ -1,5 +1,5 @@
 //! The generated road's spectrum and coherence against their ISO 8608 targets
-//! (MODEL.md Section 7, paper Eqs. (13)-(14)).
+//! (docs/model.md Section 7, paper Eqs. (13)-(14)).
 
 use haulride::road::{
     fit_roughness, generate, welch_cross_spectrum, welch_psd, Iso8608Class, RoadProfile, RoadSpec,

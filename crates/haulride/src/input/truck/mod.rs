@@ -15,7 +15,7 @@ pub use validate::validate;
 use crate::error::{Error, Result};
 use std::path::Path;
 
-/// The CAT 775 preset as shipped (MODEL.md Section 10, calibrated as
+/// The CAT 775 preset as shipped (docs/model.md Section 10, calibrated as
 /// described in `docs/calibration.md`).
 pub const CAT775_TOML: &str = include_str!("../../../../../presets/cat775.toml");
 

@@ -1,13 +1,13 @@
 //! The truck description as it is written in a TOML file.
 //!
-//! Keys are the MODEL.md symbols with their unit as a suffix (`m_b0_kg`,
+//! Keys are the docs/model.md symbols with their unit as a suffix (`m_b0_kg`,
 //! `k_t_n_per_m`, `P_g0_kpa`, ...), so a file documents itself. Values are
 //! converted to SI once, in [`crate::model::Params`]. Unknown keys are
 //! rejected by the parser.
 
 use serde::{Deserialize, Serialize};
 
-/// A complete truck description (MODEL.md Section 10).
+/// A complete truck description (docs/model.md Section 10).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TruckSpec {
@@ -21,7 +21,7 @@ pub struct TruckSpec {
     pub axles: Axles,
     /// The empty chassis with its dump body (without the cabin).
     pub chassis: Chassis,
-    /// The payload block of the loaded case (MODEL.md Section 5).
+    /// The payload block of the loaded case (docs/model.md Section 5).
     pub payload: Payload,
     /// The cabin and its four mounts.
     pub cabin: Cabin,

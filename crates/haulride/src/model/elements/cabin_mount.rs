@@ -1,4 +1,4 @@
-//! Linear cabin mount (MODEL.md Section 3.3).
+//! Linear cabin mount (docs/model.md Section 3.3).
 
 /// Linear spring-damper between chassis and cabin.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -11,7 +11,7 @@ pub struct CabinMount {
 
 impl CabinMount {
     /// `F_c = k_c*e + c_c*e_dot` with `e = z_chassis_point - z_cabin_point`;
-    /// the force pushes the cabin up and the chassis down (MODEL.md 3.3).
+    /// the force pushes the cabin up and the chassis down (docs/model.md Section 3.3).
     #[inline(always)]
     pub fn force(&self, e: f64, e_dot: f64) -> f64 {
         self.k * e + self.c * e_dot

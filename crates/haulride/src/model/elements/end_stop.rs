@@ -1,4 +1,4 @@
-//! Elastomer end stops of a strut (MODEL.md Section 3.2, item 3).
+//! Elastomer end stops of a strut (docs/model.md Section 3.2, item 3).
 
 /// Bump (compression) and rebound (extension) stops outside `0 <= s <= s_max`.
 #[derive(Clone, Copy, Debug, PartialEq)]

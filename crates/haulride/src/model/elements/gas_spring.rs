@@ -1,5 +1,5 @@
 //! Polytropic gas spring of a hydropneumatic strut (paper Eqs. (3)-(6),
-//! MODEL.md Section 3.2 item 1), with the low-volume continuation.
+//! docs/model.md Section 3.2 item 1), with the low-volume continuation.
 
 /// Gas pressure and whether the strut is in the low-volume continuation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -147,7 +147,7 @@ mod tests {
         assert!(g.state(g.s_lin + h).bottomed);
         assert!(((at - below) / h / g.slope_lin - 1.0).abs() < 1e-4);
         assert!(((above - at) / h / g.slope_lin - 1.0).abs() < 1e-9);
-        // About 209 mm for the front strut (MODEL.md 3.2 note).
+        // About 209 mm for the front strut (docs/model.md Section 3.2 note).
         assert!((g.s_lin - 0.95 * 5.18e-3 / 0.02481).abs() < 1e-12);
     }
 

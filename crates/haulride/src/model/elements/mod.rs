@@ -1,4 +1,4 @@
-//! The force elements of MODEL.md Section 3, each a small value type with a
+//! The force elements of docs/model.md Section 3, each a small value type with a
 //! closed-form force law. They know nothing about the vehicle: the vehicle
 //! model computes their deflections and applies their forces.
 

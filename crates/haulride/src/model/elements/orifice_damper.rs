@@ -1,5 +1,5 @@
 //! Orifice and check-valve damping of a hydropneumatic strut (paper
-//! Eqs. (7)-(10), MODEL.md Section 3.2 item 2).
+//! Eqs. (7)-(10), docs/model.md Section 3.2 item 2).
 
 use std::f64::consts::PI;
 

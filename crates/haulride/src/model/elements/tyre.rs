@@ -1,4 +1,4 @@
-//! Point-follower tyre with lift-off (MODEL.md Section 3.1).
+//! Point-follower tyre with lift-off (docs/model.md Section 3.1).
 
 /// Linear spring-damper tyre that can only push.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -10,7 +10,7 @@ pub struct Tyre {
 }
 
 impl Tyre {
-    /// Contact force `F_t = max(0, k_t*d + c_t*d_dot)` (MODEL.md 3.1), with
+    /// Contact force `F_t = max(0, k_t*d + c_t*d_dot)` (docs/model.md Section 3.1), with
     /// `d = q - w` the deflection (compression positive) and `d_dot` its rate.
     /// The force pushes the wheel up; zero means the tyre has lifted off.
     #[inline(always)]
