@@ -138,27 +138,27 @@ fn pool(threads: usize) -> Result<rayon::ThreadPool> {
         .map_err(|e| Error::Scenario(e.to_string()))
 }
 
-pub fn run(a: Args) -> Result<()> {
+pub fn run(a: Args) -> crate::error::Result<()> {
     if !(a.seconds.is_finite() && a.seconds > 0.0 && a.seconds <= 600.0) {
-        return Err(Error::invalid(
+        return Err(crate::error::CliError::from(Error::invalid(
             "command line",
             "--seconds",
             a.seconds,
             "must be greater than 0 and at most 600",
-        ));
+        )));
     }
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let threads = a.threads.unwrap_or(cores);
     if threads == 0 || threads > 1024 {
-        return Err(Error::invalid(
+        return Err(crate::error::CliError::from(Error::invalid(
             "command line",
             "--threads",
             threads,
             "must be from 1 to 1024",
-        ));
+        )));
     }
     if !a.json {
-        eprintln!("measuring for about {:.0} s ...", 3.0 * a.seconds + 0.5);
+        errln!("measuring for about {:.0} s ...", 3.0 * a.seconds + 0.5);
     }
     let truck = TruckSpec::cat775();
     let scenario = TuningScenario::default();
@@ -229,46 +229,59 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    print_table(&report, sim_per_run);
-    Ok(())
+    print_table(&report, sim_per_run)
 }
 
-fn print_table(r: &Report, sim_per_run: f64) {
+fn print_table(r: &Report, sim_per_run: f64) -> crate::error::Result<()> {
     let b = &r.baseline;
-    println!(
+    outln!(
         "haulride bench: paper scenario (empty 30 km/h + loaded 20 km/h, {sim_per_run:.0} s each, \
          1 ms RK4), kernel {} ({} lanes), {} threads on {} cores",
-        r.kernel, r.lanes, r.threads, r.cores
+        r.kernel,
+        r.lanes,
+        r.threads,
+        r.cores
     );
-    println!();
-    println!("                                  scalar (baseline)      batched     ratio");
-    println!(
+    outln!();
+    outln!("                                  scalar (baseline)      batched     ratio");
+    outln!(
         "  runs/s, 1 thread                {:>12.1}   {:>12.1}   {:>6.1}x",
-        b.runs_per_s_1thread, r.runs_per_s_1thread, r.speedup.batch_1thread
+        b.runs_per_s_1thread,
+        r.runs_per_s_1thread,
+        r.speedup.batch_1thread
     );
-    println!(
+    outln!(
         "  ms per {sim_per_run:.0} s run, 1 thread       {:>12.2}   {:>12.2}",
-        b.ms_per_run_1thread, r.ms_per_run_1thread
+        b.ms_per_run_1thread,
+        r.ms_per_run_1thread
     );
-    println!(
+    outln!(
         "  sim s per wall s, 1 thread      {:>12.0}   {:>12.0}   {:>6.1}x",
-        b.sim_s_per_wall_s_1thread, r.sim_s_per_wall_s_1thread, r.speedup.batch_1thread
+        b.sim_s_per_wall_s_1thread,
+        r.sim_s_per_wall_s_1thread,
+        r.speedup.batch_1thread
     );
-    println!(
+    outln!(
         "  designs/s, {:>2} threads           {:>12}   {:>12.1}   {:>6.1}x",
-        r.threads, "-", r.designs_per_s, r.speedup.batch_all_threads
+        r.threads,
+        "-",
+        r.designs_per_s,
+        r.speedup.batch_all_threads
     );
-    println!(
+    outln!(
         "  sim s per wall s, {:>2} threads    {:>12}   {:>12.0}",
-        r.threads, "-", r.sim_s_per_wall_s
+        r.threads,
+        "-",
+        r.sim_s_per_wall_s
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "  projected `haulride optimize` ({} designs): {:.0} s (scalar path on {} threads: {:.0} s)",
         r.optimize_designs, r.projected_optimize_s, r.threads, b.projected_optimize_s
     );
-    println!(
+    outln!(
         "  (road generation {:.2} s included; the optimiser's bookkeeping and output are not)",
         r.setup_s
     );
+    Ok(())
 }

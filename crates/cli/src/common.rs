@@ -53,13 +53,37 @@ pub fn positive(flag: &'static str, v: f64, max: f64, unit: &str) -> Result<f64>
     }
 }
 
-/// Prints pretty JSON on stdout (the error type is the caller's).
-pub fn print_json<T: serde::Serialize, E: From<serde_json::Error>>(
+/// Prints pretty JSON on stdout through the fallible writer [`write_out`]
+/// (the error type is the caller's).
+pub fn print_json<T: serde::Serialize, E: From<serde_json::Error> + From<CliError>>(
     v: &T,
 ) -> std::result::Result<(), E> {
     let s = serde_json::to_string_pretty(v)?;
-    println!("{s}");
+    write_out(format_args!("{s}\n"))?;
     Ok(())
+}
+
+/// Writes to standard output and flushes, returning an error instead of
+/// panicking as `print!` does when the output cannot be written (a full
+/// disk: `haulride params > /dev/full`). A closed pipe (`| head`) ends the
+/// process quietly with exit code 0, as the default SIGPIPE disposition
+/// does where the platform has one.
+pub fn write_out(args: std::fmt::Arguments<'_>) -> Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_fmt(args).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+        Err(e) => Err(CliError::Output(e)),
+    }
+}
+
+/// Writes to standard error, ignoring failures: a diagnostic that cannot be
+/// shown must not turn a run into a panic (`eprintln!` panics on a full
+/// disk).
+pub fn write_err(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let _ = std::io::stderr().lock().write_fmt(args);
 }
 
 /// Road options: `--road-class`, `--gd0`, `--road-file`, `--seed`.
@@ -125,6 +149,69 @@ impl WbvArgs {
             },
         ))
     }
+}
+
+/// Largest population `--pop` accepts.
+pub const MAX_POPULATION: usize = 100_000;
+/// Largest number of generations `--gens` accepts.
+pub const MAX_GENERATIONS: usize = 100_000;
+/// Largest budget (population x generations) a run accepts: every
+/// evaluation is kept in the archive, so the budget bounds the memory.
+pub const MAX_EVALUATIONS: usize = 10_000_000;
+
+/// Checks `--pop` and `--gens` against [`MAX_POPULATION`],
+/// [`MAX_GENERATIONS`] and [`MAX_EVALUATIONS`] before anything is
+/// allocated for them.
+pub fn check_budget(pop: usize, gens: usize) -> Result<()> {
+    if pop > MAX_POPULATION {
+        return Err(CliError::usage(
+            "--pop",
+            pop,
+            format!("must be at most {MAX_POPULATION}"),
+        ));
+    }
+    if gens > MAX_GENERATIONS {
+        return Err(CliError::usage(
+            "--gens",
+            gens,
+            format!("must be at most {MAX_GENERATIONS}"),
+        ));
+    }
+    match pop.checked_mul(gens) {
+        Some(n) if n <= MAX_EVALUATIONS => Ok(()),
+        _ => Err(CliError::usage(
+            "--pop",
+            format!("{pop} with --gens {gens}"),
+            format!("a budget of at most {MAX_EVALUATIONS} evaluations (population x generations)"),
+        )),
+    }
+}
+
+/// Claims an output folder before any computation ([`haulride_io::OutputLock`]):
+/// a resumed run keeps what is there, `--force` replaces it, otherwise the
+/// folder must be new or empty. The lock is held until the returned value is
+/// dropped.
+pub fn claim_output(
+    dir: &std::path::Path,
+    resume: bool,
+    force: bool,
+) -> Result<haulride_io::OutputLock> {
+    use haulride_io::Claim;
+    let claim = match (resume, force) {
+        (true, _) => Claim::Resume,
+        (false, true) => Claim::Replace,
+        (false, false) => Claim::Fresh,
+    };
+    haulride_io::OutputLock::claim(dir, claim).map_err(|e| match e {
+        haulride_io::FolderError::NotEmpty { .. } => CliError::Folder {
+            error: e,
+            hint: "use --force to replace it or --resume to continue it",
+        },
+        other => CliError::Folder {
+            error: other,
+            hint: "",
+        },
+    })
 }
 
 /// Applies `--threads N` to the global rayon pool (default: all cores).

@@ -33,6 +33,16 @@ pub enum CliError {
     },
     /// The worker thread pool could not be set up.
     Threads(rayon::ThreadPoolBuildError),
+    /// The output folder cannot be claimed (not empty, locked by another
+    /// run, not writable).
+    Folder {
+        /// Why.
+        error: haulride_io::FolderError,
+        /// The flags that resolve it, or empty.
+        hint: &'static str,
+    },
+    /// Standard output could not be written (a full disk, a closed file).
+    Output(std::io::Error),
     /// A library error, with a hint naming the flag or the command that
     /// addresses it.
     Library {
@@ -65,7 +75,11 @@ impl CliError {
     pub fn exit_code(&self) -> i32 {
         match self {
             CliError::Usage { .. } => EXIT_BAD_INPUT,
-            CliError::Threads(_) => EXIT_FAILED,
+            CliError::Threads(_) | CliError::Output(_) => EXIT_FAILED,
+            CliError::Folder { error, .. } => match error {
+                haulride_io::FolderError::File(_) => EXIT_FAILED,
+                _ => EXIT_BAD_INPUT,
+            },
             CliError::Library { error, .. } => match error.kind() {
                 ErrorKind::Input => EXIT_BAD_INPUT,
                 ErrorKind::Computation => EXIT_FAILED,
@@ -86,6 +100,9 @@ impl fmt::Display for CliError {
                 "command line: `{flag}` = {value} is not allowed: {allowed}"
             ),
             CliError::Threads(e) => write!(f, "cannot start the worker threads: {e}"),
+            CliError::Output(e) => write!(f, "cannot write the standard output: {e}"),
+            CliError::Folder { error, hint } if hint.is_empty() => write!(f, "{error}"),
+            CliError::Folder { error, hint } => write!(f, "{error}; {hint}"),
             CliError::Library { error, hint } => match hint {
                 Some(h) => write!(f, "{error}; {h}"),
                 None => write!(f, "{error}"),
@@ -99,6 +116,8 @@ impl std::error::Error for CliError {
         match self {
             CliError::Usage { .. } => None,
             CliError::Threads(e) => Some(e),
+            CliError::Output(e) => Some(e),
+            CliError::Folder { error, .. } => Some(error),
             CliError::Library { error, .. } => Some(&**error),
         }
     }

@@ -51,7 +51,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&value);
     }
-    println!(
+    outln!(
         "haulride evaluate: {} ({}), empty 30 km/h + loaded 20 km/h, 50 s each, standard manoeuvres, \
          G_d(n0) = {:.0}e-6 m^3, road seed {}",
         truck.name,
@@ -59,19 +59,19 @@ pub fn run(a: Args) -> Result<()> {
         scenario.gd0_m3 * 1e6,
         scenario.road_seed
     );
-    println!();
+    outln!();
     for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
-        println!("  {k:<22} {v:>10.3}");
+        outln!("  {k:<22} {v:>10.3}");
     }
-    println!();
+    outln!();
     let units = ["m/s^2", "deg", "deg"];
     for ((k, v), u) in OBJECTIVE_NAMES.iter().zip(o.objectives).zip(units) {
-        println!("  {k:<22} {v:>10.4} {u}");
+        outln!("  {k:<22} {v:>10.4} {u}");
     }
     for (k, v) in STROKE_NAMES.iter().zip(o.strokes_mm) {
-        println!("  {k:<22} {v:>10.1} mm");
+        outln!("  {k:<22} {v:>10.1} mm");
     }
-    println!(
+    outln!(
         "  stroke band {:.0}-{:.0} mm: {}",
         evaluator.stroke_band[0] * 1e3,
         evaluator.stroke_band[1] * 1e3,
@@ -82,7 +82,7 @@ pub fn run(a: Args) -> Result<()> {
         }
     );
     if let Some(f) = &o.failure {
-        println!("  failure: {f}");
+        outln!("  failure: {f}");
     }
     Ok(())
 }

@@ -5,6 +5,24 @@
 //! (0 success, 1 a failed computation, 2 bad input: [`error`]) live here and
 //! nowhere in the library.
 
+/// `println!` through [`common::write_out`]: `?`-propagates a failed write
+/// of standard output instead of panicking.
+macro_rules! outln {
+    () => { $crate::common::write_out(format_args!("\n"))? };
+    ($($t:tt)*) => { $crate::common::write_out(format_args!("{}\n", format_args!($($t)*)))? };
+}
+
+/// `print!` through [`common::write_out`].
+macro_rules! out {
+    ($($t:tt)*) => { $crate::common::write_out(format_args!($($t)*))? };
+}
+
+/// `eprintln!` that never panics ([`common::write_err`]).
+macro_rules! errln {
+    () => { $crate::common::write_err(format_args!("\n")) };
+    ($($t:tt)*) => { $crate::common::write_err(format_args!("{}\n", format_args!($($t)*))) };
+}
+
 mod bench;
 mod common;
 mod error;
@@ -79,12 +97,12 @@ fn run() -> i32 {
         Command::Study(a) => study::run(a),
         Command::Report(a) => report::run(a),
         Command::Wbv(a) => wbv::run(a),
-        Command::Bench(a) => bench::run(a).map_err(error::CliError::from),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(()) => error::EXIT_OK,
         Err(e) => {
-            eprintln!("error: {e}");
+            errln!("error: {e}");
             e.exit_code()
         }
     }

@@ -27,16 +27,16 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&modes);
     }
-    println!(
+    outln!(
         "haulride modes: {} ({}), {}: undamped natural frequencies about static equilibrium",
         truck.name,
         a.truck.label(),
         load
     );
-    println!();
-    println!("  mode  frequency [Hz]  dominant DOF  energy share");
+    outln!();
+    outln!("  mode  frequency [Hz]  dominant DOF  energy share");
     for (k, m) in modes.iter().enumerate() {
-        println!(
+        outln!(
             "  {:>4}  {:>14.3}  {:<12}  {:>11.0} %",
             k + 1,
             m.frequency_hz,

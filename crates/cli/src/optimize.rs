@@ -2,7 +2,7 @@
 //! study) or over a standard test problem, with progress, per-generation
 //! checkpoints, Ctrl-C handling and `--resume`.
 
-use crate::common::{print_json, TruckArgs};
+use crate::common::{check_budget, claim_output, print_json, TruckArgs};
 use crate::error::{CliError, Result};
 use crate::options::CabinChoice;
 use haulride::suspension::{
@@ -58,6 +58,10 @@ pub struct Args {
     /// Continue an interrupted run from DIR/checkpoint.json (writes to DIR).
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
+    /// Replace whatever the output directory holds (by default a directory
+    /// that holds files is refused).
+    #[arg(long, conflicts_with = "resume")]
+    force: bool,
     /// No progress bar and no summary table.
     #[arg(long)]
     quiet: bool,
@@ -75,10 +79,10 @@ fn install_interrupt_handler() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
             // Second Ctrl-C: the last checkpoint is on disk already.
-            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
             std::process::exit(130);
         }
-        eprintln!("\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)");
+        errln!("\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)");
     });
 }
 
@@ -195,6 +199,17 @@ impl Target {
 pub fn run(a: Args) -> Result<()> {
     crate::common::set_threads(a.threads)?;
     let threads = rayon::current_num_threads();
+    check_budget(a.pop.unwrap_or(0), a.gens.unwrap_or(0))?;
+    // The folder is claimed (locked, checked writable, emptied or kept)
+    // before anything is computed.
+    let lock = claim_output(
+        a.resume.as_ref().unwrap_or(&a.out),
+        a.resume.is_some(),
+        a.force,
+    )?;
+    // Ctrl-C and SIGTERM stop the run at the next generation, the initial
+    // population's included.
+    install_interrupt_handler();
     let (target, dir, checkpoint) = match &a.resume {
         Some(dir) => {
             let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
@@ -213,7 +228,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut campaign = match checkpoint {
         Some(cp) => {
             if !a.quiet {
-                eprintln!(
+                errln!(
                     "resuming {} in {} at generation {} of {} (seed {})",
                     cp.problem,
                     dir.display(),
@@ -226,10 +241,11 @@ pub fn run(a: Args) -> Result<()> {
         }
         None => {
             let (dp, dg) = target.defaults();
+            check_budget(a.pop.unwrap_or(dp), a.gens.unwrap_or(dg))?;
             let settings =
                 CampaignSettings::new(a.pop.unwrap_or(dp), a.gens.unwrap_or(dg), a.seed)?;
             if !a.quiet {
-                eprintln!(
+                errln!(
                     "optimising {} with NSGA-II: population {}, {} generations, seed {}, {} threads -> {}",
                     target.name(),
                     settings.pop,
@@ -242,7 +258,6 @@ pub fn run(a: Args) -> Result<()> {
             Campaign::start(problem, settings, target.hypervolume_fn())?
         }
     };
-    install_interrupt_handler();
     let gens = campaign.settings.gens;
     let files = target.files(&dir);
     let bar = crate::progress::bar(gens as u64, a.quiet);
@@ -264,27 +279,38 @@ pub fn run(a: Args) -> Result<()> {
     };
     if drive(&mut campaign, &files, &mut observer)? == Ending::Stopped {
         bar.abandon();
-        eprintln!(
+        errln!(
             "stopped after generation {} of {}; the results so far are in {}; continue with\n  haulride optimize --resume {}",
             campaign.generation(),
             gens,
             dir.display(),
             dir.display()
         );
+        drop(lock);
         std::process::exit(130);
     }
     bar.finish_and_clear();
     let front = campaign.front();
     let mut finish = RunSummary::of(&campaign, &files, threads);
     let mut table = String::new();
+    let mut written = "pareto.csv, evaluations.csv, history.csv, run.json".to_string();
     match &target {
         Target::Suspension(study) => {
             if let Some(k) = study.write_key_points(&dir, &front)? {
                 table = k.markdown;
                 finish.keypoints = Some(k.json);
+                written.push_str(", keypoints.json, keypoints.md");
             } else {
-                table =
-                    "no feasible design was found; see evaluations.csv for the violations\n".into();
+                // No key points of this run: none of an earlier one may stay.
+                for stale in ["keypoints.json", "keypoints.md"] {
+                    let p = dir.join(stale);
+                    if p.exists() {
+                        std::fs::remove_file(&p).map_err(|e| haulride_io::FileError::new(&p, e))?;
+                    }
+                }
+                table = "no feasible design was found, so there are no key points \
+                         (keypoints.json not written); see evaluations.csv for the violations\n"
+                    .into();
             }
         }
         Target::Test(p) => {
@@ -297,7 +323,7 @@ pub fn run(a: Args) -> Result<()> {
         return print_json(&finish);
     }
     if !a.quiet {
-        println!(
+        outln!(
             "{}: {} evaluations in {:.1} s on {} threads (seed {}); front of {} designs, normalised hypervolume {:.4}{}",
             finish.problem,
             finish.evaluations,
@@ -309,18 +335,10 @@ pub fn run(a: Args) -> Result<()> {
             finish.igd.map(|v| format!(", IGD {v:.5}")).unwrap_or_default()
         );
         if !table.is_empty() {
-            println!();
-            print!("{table}");
+            outln!();
+            out!("{table}");
         }
-        println!(
-            "\nwrote {}/pareto.csv, evaluations.csv, history.csv, run.json{}",
-            dir.display(),
-            if matches!(target, Target::Suspension(_)) {
-                ", keypoints.json, keypoints.md"
-            } else {
-                ""
-            }
-        );
+        outln!("\nwrote {}: {written}", dir.display());
     }
     Ok(())
 }

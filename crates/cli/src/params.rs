@@ -82,13 +82,13 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!(
+    outln!(
         "haulride params: {} ({}), {}",
         truck.name,
         a.truck.label(),
         load
     );
-    println!(
+    outln!(
         "  total mass {:.0} kg; chassis m_b = {:.0} kg, X_b = {:.3} m, h_b = {:.3} m, I_bx = {:.4e} kg m^2, I_by = {:.4e} kg m^2",
         p.total_mass(),
         p.m_b,
@@ -97,10 +97,11 @@ pub fn run(a: Args) -> Result<()> {
         p.I_bx,
         p.I_by
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "  static equilibrium (residual {:.2e} N, {} Newton steps)",
-        eq.residual, eq.iterations
+        eq.residual,
+        eq.iterations
     );
     for (i, n) in DOF_NAMES.iter().enumerate() {
         let (v, unit) = if matches!(i, 1 | 2 | 4 | 5 | 9) {
@@ -108,20 +109,22 @@ pub fn run(a: Args) -> Result<()> {
         } else {
             (eq.q[i] * 1e3, "mm")
         };
-        println!("    {n:<8} {v:>10.3} {unit}");
+        outln!("    {n:<8} {v:>10.3} {unit}");
     }
-    println!();
-    println!("  strut  stroke [mm]  gas pressure [kPa]");
+    outln!();
+    outln!("  strut  stroke [mm]  gas pressure [kPa]");
     for s in &report.equilibrium.struts {
-        println!(
+        outln!(
             "  {:<5}  {:>11.1}  {:>18.0}",
-            s.name, s.stroke_mm, s.gas_pressure_kpa
+            s.name,
+            s.stroke_mm,
+            s.gas_pressure_kpa
         );
     }
-    println!();
-    println!("  tyre  load [kN]");
+    outln!();
+    outln!("  tyre  load [kN]");
     for t in &report.equilibrium.tyres {
-        println!("  {:<4}  {:>9.1}", t.name, t.load_kn);
+        outln!("  {:<4}  {:>9.1}", t.name, t.load_kn);
     }
     Ok(())
 }

@@ -23,7 +23,7 @@ pub fn run(a: Args) -> Result<()> {
     let data = StudyData::load(&a.from)?;
     let files = build_report(&data, &a.from, a.png)?;
     if !a.quiet {
-        println!(
+        outln!(
             "report: {} ({} figure files)",
             files.report.display(),
             files.figures.len()

@@ -73,28 +73,33 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!("haulride road: {}", report.source);
+    outln!("haulride road: {}", report.source);
     match requested {
-        Some(_) => println!(
+        Some(_) => outln!(
             "  wrote {} ({:.1} m, dx = {} m)",
-            report.file, report.length_m, report.dx_m
+            report.file,
+            report.length_m,
+            report.dx_m
         ),
-        None => println!(
+        None => outln!(
             "  read {} ({:.1} m, resampled to dx = {} m)",
-            report.file, report.length_m, report.dx_m
+            report.file,
+            report.length_m,
+            report.dx_m
         ),
     }
     let f = &report.fitted;
-    println!(
+    outln!(
         "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), ISO 8608 class {}",
         f.gd0_m3 * 1e6,
         f.left_gd0_m3 * 1e6,
         f.right_gd0_m3 * 1e6,
         f.class
     );
-    println!(
+    outln!(
         "  free-fit waviness w = {:.2} (left), {:.2} (right); ISO 8608 uses w = 2",
-        f.waviness[0], f.waviness[1]
+        f.waviness[0],
+        f.waviness[1]
     );
     Ok(())
 }

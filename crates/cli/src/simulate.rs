@@ -134,7 +134,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         print_json::<_, crate::error::CliError>(&report)?;
     } else {
-        println!(
+        outln!(
             "haulride simulate: {} ({}), {}, {:.1} km/h, {} s, manoeuvres {}",
             truck.name,
             a.truck.label(),
@@ -143,23 +143,23 @@ pub fn run(a: Args) -> Result<()> {
             duration,
             manoeuvres.label()
         );
-        println!(
+        outln!(
             "road: {}; dt = {} s ({:.2} s wall)",
             source.describe(),
             dt,
             wall
         );
-        println!();
-        print!("{}", summary.to_table());
-        println!();
+        outln!();
+        out!("{}", summary.to_table());
+        outln!();
         match (&wbv, &report.wbv_not_evaluated) {
-            (Some(w), _) => print!("{}", w.to_table()),
-            (None, Some(why)) => println!("whole-body vibration not evaluated: {why}"),
+            (Some(w), _) => out!("{}", w.to_table()),
+            (None, Some(why)) => outln!("whole-body vibration not evaluated: {why}"),
             (None, None) => {}
         }
         if let Some(dir) = &a.out {
-            println!();
-            println!("wrote {}/timeseries.csv and summary.json", dir.display());
+            outln!();
+            outln!("wrote {}/timeseries.csv and summary.json", dir.display());
         }
     }
     Ok(())

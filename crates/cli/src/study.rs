@@ -44,6 +44,10 @@ pub struct Args {
     /// checkpoint (truck, scenario, budget and seeds come from it).
     #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed"])]
     resume: bool,
+    /// Replace whatever the output directory holds (by default a directory
+    /// that holds files is refused).
+    #[arg(long, conflicts_with = "resume")]
+    force: bool,
     /// No progress bar and no closing message.
     #[arg(long)]
     quiet: bool,
@@ -54,10 +58,10 @@ static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 fn install_interrupt_handler() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
             std::process::exit(130);
         }
-        eprintln!(
+        errln!(
             "\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)"
         );
     });
@@ -94,6 +98,12 @@ impl StudyObserver for Bar {
 
 pub fn run(a: Args) -> Result<()> {
     crate::common::set_threads(a.threads)?;
+    crate::common::check_budget(a.pop.unwrap_or(0), a.gens.unwrap_or(0))?;
+    // The folder is claimed (locked, checked writable, emptied or kept)
+    // before anything is computed; Ctrl-C and SIGTERM are handled from here
+    // on, the validation and the initial population included.
+    let lock = crate::common::claim_output(&a.out, a.resume, a.force)?;
+    install_interrupt_handler();
     let truck_args = TruckArgs {
         truck: a.truck.clone(),
         design: None,
@@ -102,6 +112,7 @@ pub fn run(a: Args) -> Result<()> {
     let mut settings = StudySettings::new(truck, &truck_args.label(), &a.out, a.quick);
     settings.pop = a.pop.unwrap_or(settings.pop);
     settings.gens = a.gens.unwrap_or(settings.gens);
+    crate::common::check_budget(settings.pop, settings.gens)?;
     settings.seed = a.seed;
     settings.road_seed = a.road_seed;
     settings.png = a.png;
@@ -114,7 +125,7 @@ pub fn run(a: Args) -> Result<()> {
         settings.gens = cp.settings.gens;
         done_gens = cp.history.len();
         if !a.quiet {
-            eprintln!(
+            errln!(
                 "resuming the study in {} at generation {} of {}",
                 a.out.display(),
                 cp.history.len(),
@@ -122,7 +133,7 @@ pub fn run(a: Args) -> Result<()> {
             );
         }
     } else if !a.quiet {
-        eprintln!(
+        errln!(
             "haulride study: {}; {}; NSGA-II population {} x {} generations{} -> {}",
             settings.truck.name,
             settings.truck_source,
@@ -144,27 +155,27 @@ pub fn run(a: Args) -> Result<()> {
     bar.enable_steady_tick(std::time::Duration::from_millis(250));
     // The optimiser reports the checkpoint's last generation once more.
     bar.set_position(done_gens.saturating_sub(1) as u64);
-    install_interrupt_handler();
     let mut observer = Bar(bar);
     let Some(outcome) = run_study(&settings, &mut observer)? else {
         observer.0.abandon();
-        eprintln!(
+        errln!(
             "stopped during the optimisation; the checkpoint is in {}/optimize; continue with\n  haulride study --resume --out {}",
             a.out.display(),
             a.out.display()
         );
+        drop(lock);
         std::process::exit(130);
     };
     observer.0.finish_and_clear();
     if !a.quiet {
         let m = &outcome.data.meta;
-        println!(
+        outln!(
             "study done in {:.1} s: {} designs evaluated, front of {}",
             m.wall.total_s,
             outcome.data.run.evaluations,
             outcome.data.pareto.len()
         );
-        println!("report: {}", outcome.files.report.display());
+        outln!("report: {}", outcome.files.report.display());
     }
     Ok(())
 }

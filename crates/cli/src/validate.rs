@@ -79,7 +79,7 @@ pub fn run(a: Args) -> Result<()> {
     } else {
         format!("mean of seeds {}-{}", seeds[0], seeds[seeds.len() - 1])
     };
-    println!(
+    outln!(
         "haulride validate: {} ({}), {} s at constant speed, G_d(n0) = {:.0}e-6 m^3, {}",
         truck.name,
         a.truck.label(),
@@ -87,10 +87,10 @@ pub fn run(a: Args) -> Result<()> {
         sc.gd0 * 1e6,
         seeds_txt
     );
-    println!("RMS gas pressure per strut against the paper's Table 3");
-    println!();
-    println!("  load    speed   strut   haulride   paper model   diff    paper measured   diff");
-    println!("          [km/h]          [kPa]      [kPa]         [%]     [kPa]            [%]");
+    outln!("RMS gas pressure per strut against the paper's Table 3");
+    outln!();
+    outln!("  load    speed   strut   haulride   paper model   diff    paper measured   diff");
+    outln!("          [km/h]          [kPa]      [kPa]         [%]     [kPa]            [%]");
     for (c, case) in report.cases.iter().enumerate() {
         for (j, s) in case.struts.iter().enumerate() {
             let dm = 100.0 * (s.gas_pressure_rms_kpa / s.paper_model_kpa - 1.0);
@@ -103,7 +103,7 @@ pub fn run(a: Args) -> Result<()> {
             } else {
                 format!("{:>8.0}   ", s.gas_pressure_rms_kpa)
             };
-            println!(
+            outln!(
                 "  {:<6}  {:>5.0}   {:<5}  {}  {:>11.0}   {:>+5.1}   {:>14.0}   {:>+5.1}",
                 case.load,
                 case.speed_kmh,

@@ -97,12 +97,12 @@ pub fn run(a: Args) -> Result<()> {
         Some(t) => format!("from time column '{t}'"),
         None => "as given by --fs".to_string(),
     };
-    println!(
+    outln!(
         "haulride wbv: {input}, column '{}', {} samples at {fs:.3} Hz ({rate})",
         a.column,
         signal.len()
     );
-    println!();
-    print!("{}", summary.to_table());
+    outln!();
+    out!("{}", summary.to_table());
     Ok(())
 }
