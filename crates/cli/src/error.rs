@@ -41,6 +41,8 @@ pub enum CliError {
         /// The flags that resolve it, or empty.
         hint: &'static str,
     },
+    /// A computation on a valid input failed (the message says why).
+    Failed(String),
     /// Standard output could not be written (a full disk, a closed file).
     Output(std::io::Error),
     /// A library error, with a hint naming the flag or the command that
@@ -75,7 +77,7 @@ impl CliError {
     pub fn exit_code(&self) -> i32 {
         match self {
             CliError::Usage { .. } => EXIT_BAD_INPUT,
-            CliError::Threads(_) | CliError::Output(_) => EXIT_FAILED,
+            CliError::Threads(_) | CliError::Output(_) | CliError::Failed(_) => EXIT_FAILED,
             CliError::Folder { error, .. } => match error {
                 haulride_io::FolderError::File(_) => EXIT_FAILED,
                 _ => EXIT_BAD_INPUT,
@@ -101,6 +103,7 @@ impl fmt::Display for CliError {
             ),
             CliError::Threads(e) => write!(f, "cannot start the worker threads: {e}"),
             CliError::Output(e) => write!(f, "cannot write the standard output: {e}"),
+            CliError::Failed(why) => write!(f, "{why}"),
             CliError::Folder { error, hint } if hint.is_empty() => write!(f, "{error}"),
             CliError::Folder { error, hint } => write!(f, "{error}; {hint}"),
             CliError::Library { error, hint } => match hint {
@@ -114,7 +117,7 @@ impl fmt::Display for CliError {
 impl std::error::Error for CliError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
-            CliError::Usage { .. } => None,
+            CliError::Usage { .. } | CliError::Failed(_) => None,
             CliError::Threads(e) => Some(e),
             CliError::Output(e) => Some(e),
             CliError::Folder { error, .. } => Some(error),
@@ -130,6 +133,7 @@ fn flag_of(key: &str) -> Option<&'static str> {
         "dt" => "--dt",
         "speed" => "--speed-kmh",
         "duration" => "--duration-s",
+        "output_hz" => "--output-hz",
         _ => return None,
     })
 }

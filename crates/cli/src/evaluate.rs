@@ -1,7 +1,7 @@
 //! `haulride evaluate`: one design through the optimisation scenario.
 
 use crate::common::{print_json, TruckArgs};
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::options::CabinChoice;
 use haulride::input::design::{Design, DESIGN_KEYS};
 use haulride::suspension::{Evaluator, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES};
@@ -34,22 +34,37 @@ pub fn run(a: Args) -> Result<()> {
     let evaluator = Evaluator::new(&truck, &scenario)?;
     let x = Design::of_truck(&truck);
     let o = evaluator.evaluate(&x);
+    // A design that failed (no equilibrium, a diverging run) has no
+    // objectives: they are null in the JSON, never inf or NaN.
+    let failed = o.failure.is_some();
+    let number = |v: f64| {
+        if failed || !v.is_finite() {
+            Value::Null
+        } else {
+            json!(v)
+        }
+    };
     let mut m = Map::new();
     for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
         m.insert(k.to_string(), json!(v));
     }
     for (k, v) in OBJECTIVE_NAMES.iter().zip(o.objectives) {
-        m.insert(k.to_string(), json!(v));
+        m.insert(k.to_string(), number(v));
     }
     for (k, v) in STROKE_NAMES.iter().zip(o.strokes_mm) {
-        m.insert(k.to_string(), json!(v));
+        m.insert(k.to_string(), number(v));
     }
-    m.insert("violation_m".into(), json!(o.violation));
-    m.insert("feasible".into(), json!(o.feasible()));
+    m.insert("violation_m".into(), number(o.violation));
+    m.insert("feasible".into(), json!(o.feasible() && !failed));
     m.insert("failure".into(), json!(o.failure));
     let value = Value::Object(m);
+    let failure = o
+        .failure
+        .as_ref()
+        .map(|f| CliError::Failed(format!("the design cannot be evaluated: {f}")));
     if a.json {
-        return print_json(&value);
+        print_json::<_, CliError>(&value)?;
+        return failure.map_or(Ok(()), Err);
     }
     outln!(
         "haulride evaluate: {} ({}), empty 30 km/h + loaded 20 km/h, 50 s each, standard manoeuvres, \
@@ -62,6 +77,9 @@ pub fn run(a: Args) -> Result<()> {
     outln!();
     for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
         outln!("  {k:<22} {v:>10.3}");
+    }
+    if let Some(e) = failure {
+        return Err(e);
     }
     outln!();
     let units = ["m/s^2", "deg", "deg"];
@@ -81,8 +99,5 @@ pub fn run(a: Args) -> Result<()> {
             format!("left by {:.1} mm in total (infeasible)", o.violation * 1e3)
         }
     );
-    if let Some(f) = &o.failure {
-        outln!("  failure: {f}");
-    }
     Ok(())
 }

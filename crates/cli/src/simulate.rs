@@ -7,7 +7,7 @@ use haulride::error::Error;
 use haulride::input::load::LoadCase;
 use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use haulride::sim::scenario::{road_length_for, Prepared};
-use haulride::sim::{CabinWbv, MeasurementPoint, Summary};
+use haulride::sim::{CabinWbv, MeasurementPoint, Summary, MAX_DT, MIN_DT};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -82,7 +82,14 @@ pub fn run(a: Args) -> Result<()> {
     let load = a.load;
     let speed = positive("--speed-kmh", a.speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("--duration-s", a.duration_s, 1e5, "s")?;
-    let dt = positive("--dt", a.dt, 0.01, "s")?;
+    let dt = a.dt;
+    if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
+        return Err(crate::error::CliError::usage(
+            "--dt",
+            dt,
+            format!("must be from {MIN_DT} to {MAX_DT} s"),
+        ));
+    }
     let output_hz = positive(
         "--output-hz",
         a.output_hz,
@@ -118,7 +125,8 @@ pub fn run(a: Args) -> Result<()> {
         haulride_version: env!("CARGO_PKG_VERSION"),
         truck: truck.name.clone(),
         load: load.to_string(),
-        speed_kmh: speed * 3.6,
+        // The user's value, not recomputed from m/s (30 km/h stays 30).
+        speed_kmh: a.speed_kmh,
         manoeuvres: manoeuvres.label(),
         road: source.describe(),
         seed: a.road.seed,
@@ -139,7 +147,7 @@ pub fn run(a: Args) -> Result<()> {
             truck.name,
             a.truck.label(),
             load,
-            speed * 3.6,
+            a.speed_kmh,
             duration,
             manoeuvres.label()
         );

@@ -39,6 +39,18 @@ pub fn run(a: Args) -> Result<()> {
             "must be from 1 to 1000",
         ));
     }
+    if a.seed.checked_add(a.seeds - 1).is_none() {
+        return Err(CliError::usage(
+            "--seed",
+            a.seed,
+            format!(
+                "with --seeds {} must be at most {} (the seeds seed..seed+{} must not wrap around)",
+                a.seeds,
+                u64::MAX - (a.seeds - 1),
+                a.seeds - 1
+            ),
+        ));
+    }
     let truck = a.truck.load()?;
     let sc = ValidationScenario::default();
     let seeds: Vec<u64> = (0..a.seeds).map(|k| a.seed + k).collect();

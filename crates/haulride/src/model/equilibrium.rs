@@ -152,6 +152,25 @@ pub fn solve_equilibrium(model: &Model) -> Result<Equilibrium> {
     Ok(eq)
 }
 
+/// `v` with four significant digits, so that a tiny user value (1e-6 kPa)
+/// is not printed as 0.
+fn significant(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let magnitude = v.abs().log10().floor();
+    if !(-3.0..6.0).contains(&magnitude) {
+        return format!("{v:.3e}");
+    }
+    let decimals = (3.0 - magnitude).max(0.0) as usize;
+    let text = format!("{v:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
 fn check(model: &Model, eq: &Equilibrium, f: &Forces) -> Result<()> {
     let p = &model.params;
     for j in 0..4 {
@@ -169,27 +188,41 @@ fn check(model: &Model, eq: &Equilibrium, f: &Forces) -> Result<()> {
             return Err(Error::Equilibrium(format!(
                 "strut {} ({axle}) would sit at {:.0} mm stroke, past its usable travel (bump stop \
                  at {:.0} mm, gas volume used up at {:.0} mm), carrying {load_kn:.0} kN of the {} truck: \
-                 P_g0 = {:.0} kPa with V_g0 = {:.2} L is too little gas for this load \
+                 P_g0 = {} kPa with V_g0 = {} L is too little gas for this load \
                  (about {:.0} kPa would put it at {:.0} mm)",
                 STRUT_NAMES[j],
                 s * 1e3,
                 s_max * 1e3,
                 model.gas[j].s_lin * 1e3,
                 p.load,
-                strut.P_g0 / 1e3,
-                strut.V_g0 * 1e3,
+                significant(strut.P_g0 / 1e3),
+                significant(strut.V_g0 * 1e3),
                 suggest / 1e3,
                 target * 1e3,
+            )));
+        }
+        if s <= 0.0 && f.strut[j] <= 0.0 {
+            return Err(Error::Equilibrium(format!(
+                "strut {} ({axle}) is fully extended at rest ({:.1} mm) for the {} truck and its \
+                 extension stop would have to pull the body down with {:.0} kN: the gas forces \
+                 of the other struts (P_g0 front {} kPa, rear {} kPa) lift this corner of the body \
+                 off; lower their gas pressures or check the masses and CG positions",
+                STRUT_NAMES[j],
+                s * 1e3,
+                p.load,
+                -f.strut[j] / 1e3,
+                significant(p.strut_front.P_g0 / 1e3),
+                significant(p.strut_rear.P_g0 / 1e3),
             )));
         }
         if s <= 0.0 {
             return Err(Error::Equilibrium(format!(
                 "strut {} ({axle}) is fully extended at rest ({:.1} mm) for the {} truck: \
-                 P_g0 = {:.0} kPa lifts more than the {:.0} kN it carries",
+                 P_g0 = {} kPa lifts more than the {:.0} kN it carries",
                 STRUT_NAMES[j],
                 s * 1e3,
                 p.load,
-                strut.P_g0 / 1e3,
+                significant(strut.P_g0 / 1e3),
                 f.strut[j] / 1e3
             )));
         }

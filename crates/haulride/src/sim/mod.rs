@@ -84,15 +84,37 @@ pub fn step_count(duration: f64, dt: f64) -> usize {
     (duration / dt).round().max(1.0) as usize
 }
 
+/// Smallest integration step a run accepts (s): a hundredth of the
+/// default 1 ms, far below what RK4 needs for the model's fastest mode.
+pub const MIN_DT: f64 = 1e-5;
+/// Largest integration step a run accepts (s).
+pub const MAX_DT: f64 = 0.01;
+/// Most integration steps one run may take (duration / dt): bounds the
+/// time and, for a recorded run, the full-rate buffers (16 bytes a step).
+pub const MAX_STEPS: usize = 20_000_000;
+
 /// The checks every run passes before its first step: a step in
-/// `(0, 0.01]` s and a road that covers the whole run.
+/// [[`MIN_DT`], [`MAX_DT`]] s, at most [`MAX_STEPS`] steps and a road that
+/// covers the whole run.
 pub(crate) fn check_run(road: &RoadProfile, profile: &DrivingProfile, dt: f64) -> Result<()> {
-    if !(dt.is_finite() && dt > 0.0 && dt <= 0.01) {
+    if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
         return Err(Error::invalid(
             "scenario",
             "dt",
             format!("{dt} s"),
-            "must be greater than 0 and at most 0.01 s",
+            format!("must be from {MIN_DT} to {MAX_DT} s"),
+        ));
+    }
+    let steps = profile.duration / dt;
+    if steps > MAX_STEPS as f64 {
+        return Err(Error::invalid(
+            "scenario",
+            "duration",
+            format!(
+                "{} s at a step of {dt} s ({steps:.3e} steps)",
+                profile.duration
+            ),
+            format!("must take at most {MAX_STEPS} integration steps (duration / dt)"),
         ));
     }
     let needed = profile.total_distance();

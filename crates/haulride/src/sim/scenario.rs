@@ -1,7 +1,7 @@
 //! Scenarios: a truck, a load case, a driving profile and a road, put
 //! together into runs (`docs/model.md`, "Scenarios").
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::DrivingProfile;
 use crate::input::truck::TruckSpec;
@@ -65,7 +65,19 @@ impl Prepared {
         dt: f64,
         output_hz: f64,
     ) -> Result<(Statistics, TimeSeries)> {
-        let decimation = ((1.0 / dt) / output_hz).round().max(1.0) as usize;
+        let decimation = ((1.0 / dt) / output_hz).round().max(1.0);
+        let samples = profile.duration / dt / decimation;
+        if !(samples <= MAX_OUTPUT_SAMPLES as f64) {
+            return Err(Error::invalid(
+                "scenario",
+                "output_hz",
+                format!("{output_hz} Hz over {} s ({samples:.3e} samples)", profile.duration),
+                format!(
+                    "must give at most {MAX_OUTPUT_SAMPLES} recorded samples (duration x output rate)"
+                ),
+            ));
+        }
+        let decimation = decimation as usize;
         let y0 = self.equilibrium.state();
         let mut recorder = Recorder::new(self.equilibrium.q, self.seat(), dt, decimation);
         let mut both = (
@@ -76,6 +88,10 @@ impl Prepared {
         Ok((both.0.finish(1).remove(0), recorder.series))
     }
 }
+
+/// Most samples a recorded run keeps at its output rate (each holds every
+/// signal of [`TimeSeries`], about 0.5 kB).
+pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
 
 /// The generated road for `truck`: level `gd0` (m^3), `seed`, at least
 /// `length` metres (track width `B = 2*b_tf`, MODEL.md Section 7).
