@@ -59,6 +59,21 @@ pub fn run(a: Args) -> Result<()> {
         1.0
     };
     let (weighting, exposure) = a.wbv.settings(k)?;
+    if a.fs.is_some() {
+        // The log's own time base wins over a rate typed by hand: a 500 Hz
+        // log read at --fs 250 would give a_w 45 % low without a word.
+        if let Some(t) = time_column_in_header(&a.input) {
+            return Err(CliError::usage(
+                "--fs",
+                a.fs.unwrap_or_default(),
+                format!(
+                    "conflicts with the time column `{t}` of {}: the log's own time base is \
+                     used; leave out --fs (or name the time column with --time-column)",
+                    a.input.display()
+                ),
+            ));
+        }
+    }
     let time = match (&a.time_column, a.fs) {
         (_, Some(fs)) => TimeBase::SampleRate(positive("--fs", fs, 1e6, "Hz")?),
         (Some(t), None) => TimeBase::Column(t.clone()),
@@ -105,4 +120,28 @@ pub fn run(a: Args) -> Result<()> {
     outln!();
     out!("{}", summary.to_table());
     Ok(())
+}
+
+/// Names of a time column that `--fs` must not override.
+const TIME_COLUMN_NAMES: [&str; 4] = [DEFAULT_TIME_COLUMN, "time", "time_s", "t"];
+
+/// The time column in the header (first line) of `path`, if it has one; an
+/// unreadable file is left to the log reader to report.
+fn time_column_in_header(path: &std::path::Path) -> Option<String> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path).ok()?;
+    // The header is the first line that is neither blank nor a comment.
+    let line = std::io::BufReader::new(file)
+        .lines()
+        .take(1000)
+        .map_while(|l| l.ok())
+        .find(|l| {
+            let t = l.trim_start_matches('\u{feff}').trim();
+            !t.is_empty() && !t.starts_with('#')
+        })?;
+    line.trim_start_matches('\u{feff}')
+        .split(',')
+        .map(|c| c.trim().trim_matches('"'))
+        .find(|c| TIME_COLUMN_NAMES.iter().any(|t| c.eq_ignore_ascii_case(t)))
+        .map(str::to_string)
 }

@@ -4,6 +4,7 @@
 
 mod commands;
 mod common;
+mod misuse;
 mod optimize;
 mod study;
 mod wbv;

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use haulride::comfort::Weighting;
 
-use crate::common::haulride;
+use crate::common::{haulride, read};
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
     crate::common::empty_dir(&format!("cli-wbv-{name}"))
@@ -229,10 +229,20 @@ fn wbv_of_a_sine_log_is_amplitude_over_root_two_times_wk() {
         sine_log(&p, amplitude, f, 1000.0, 60.0);
         let expected = amplitude / 2f64.sqrt() * Weighting::Wk.analog_magnitude(f);
         let path = p.to_str().unwrap();
-        for timing in [
-            vec!["--time-column", "t_s"],
-            vec!["--fs", "1000"],
-            vec![], // t_s is the default time column
+        // The same log without its time column, for --fs (which refuses to
+        // override a time column).
+        let bare = dir.join(format!("sine-{f}-no-time.csv"));
+        let text: String = read(&p)
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .map(|l| format!("{}\n", l.split_once(',').unwrap().1))
+            .collect();
+        std::fs::write(&bare, text).unwrap();
+        let bare = bare.to_str().unwrap();
+        for (path, timing) in [
+            (path, vec!["--time-column", "t_s"]),
+            (bare, vec!["--fs", "1000"]),
+            (path, vec![]), // t_s is the default time column
         ] {
             let mut args = vec!["wbv", "--input", path, "--column", "az_mps2", "--json"];
             args.extend_from_slice(&timing);

@@ -43,6 +43,34 @@ pub enum ComfortError {
         min_fs_hz: f64,
     },
 
+    /// A sample far beyond any acceleration a seat or vehicle can see
+    /// (a wrong unit or a corrupt file).
+    #[error(
+        "signal sample {index} is {value}: accelerations beyond {limit} m/s^2 (about 1000 g) \
+         are not physical; check the unit and the column"
+    )]
+    ImplausibleSample {
+        /// Zero-based index of the sample.
+        index: usize,
+        /// Its value.
+        value: f64,
+        /// The largest magnitude accepted (m/s^2).
+        limit: f64,
+    },
+
+    /// A signal with no variation: a dead sensor, a DC-only channel or the
+    /// wrong column.
+    #[error(
+        "the signal is constant ({value} at every one of its {samples} samples): a dead or \
+         DC-only channel has no vibration to evaluate; check the sensor and the column"
+    )]
+    ConstantSignal {
+        /// The value of the signal.
+        value: f64,
+        /// Number of samples.
+        samples: usize,
+    },
+
     /// A signal sample that is NaN or infinite.
     #[error("signal sample {index} is {value}: every sample must be a finite number")]
     NonFiniteSample {

@@ -73,6 +73,11 @@ pub struct WbvSummary {
     pub warnings: Vec<String>,
 }
 
+/// Largest acceleration magnitude [`evaluate`] accepts (m/s^2, about
+/// 1000 g): larger samples come from a wrong unit or a corrupt file, and
+/// their squares would overflow the metrics.
+pub const MAX_ACCELERATION_MPS2: f64 = 1e4;
+
 /// Weights `signal` (acceleration sampled at `fs_hz`) with `weighting` and
 /// evaluates it: ISO 2631-1 Section 6 magnitudes, Annex B health guidance
 /// and the EU `A(8)`.
@@ -83,8 +88,9 @@ pub struct WbvSummary {
 /// otherwise ring through the filter at the start. With `None` the signal
 /// is evaluated exactly as given (as the paper's unweighted r.m.s.).
 ///
-/// Errors: a bad rate or setting, a non-finite sample, or a record shorter
-/// than 2 s or 100 samples.
+/// Errors: a bad rate or setting, a non-finite sample or one beyond
+/// [`MAX_ACCELERATION_MPS2`], a constant (dead or DC-only) signal, or a
+/// record shorter than 2 s or 100 samples.
 pub fn evaluate(
     signal: &[f64],
     fs_hz: f64,
@@ -97,6 +103,25 @@ pub fn evaluate(
     settings.validate()?;
     if let Some((index, &value)) = signal.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(ComfortError::NonFiniteSample { index, value });
+    }
+    if let Some((index, &value)) = signal
+        .iter()
+        .enumerate()
+        .find(|(_, v)| v.abs() > MAX_ACCELERATION_MPS2)
+    {
+        return Err(ComfortError::ImplausibleSample {
+            index,
+            value,
+            limit: MAX_ACCELERATION_MPS2,
+        });
+    }
+    if let Some(&first) = signal.first() {
+        if signal.len() > 1 && signal.iter().all(|&v| v == first) {
+            return Err(ComfortError::ConstantSignal {
+                value: first,
+                samples: signal.len(),
+            });
+        }
     }
     let duration_s = signal.len() as f64 / fs_hz;
     if signal.len() < MIN_EVALUATION_SAMPLES || duration_s < MIN_EVALUATION_S {

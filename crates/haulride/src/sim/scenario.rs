@@ -65,6 +65,8 @@ impl Prepared {
         dt: f64,
         output_hz: f64,
     ) -> Result<(Statistics, TimeSeries)> {
+        // The step and the run length first, then what recording costs.
+        crate::sim::check_run(road, profile, dt)?;
         let decimation = ((1.0 / dt) / output_hz).round().max(1.0);
         let samples = profile.duration / dt / decimation;
         if !(samples <= MAX_OUTPUT_SAMPLES as f64) {

@@ -1,0 +1,337 @@
+//! Hostile input and faults (issue 14): each case ends in a clear error
+//! with the documented exit code, or in a correct result; never a panic.
+
+use crate::common::{empty_dir, fresh_dir, haulride, read};
+use std::path::Path;
+use std::process::{Command, Stdio};
+
+/// Runs `haulride ARGS` with stdout on `/dev/full`; returns (code, stderr).
+fn to_full_disk(args: &[&str]) -> (i32, String) {
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .expect("/dev/full exists on Linux");
+    let out = Command::new(env!("CARGO_BIN_EXE_haulride"))
+        .args(args)
+        .stdout(Stdio::from(full))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn no_panic(err: &str) {
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn a_full_disk_on_stdout_is_an_error_not_a_panic() {
+    for args in [
+        vec!["params"],
+        vec!["simulate", "--duration-s", "3", "--json"],
+    ] {
+        let (code, err) = to_full_disk(&args);
+        no_panic(&err);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(
+            err.contains("cannot write the standard output") && err.contains("No space left"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_haulride"))
+        .args(["params"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader is gone before the first line
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    no_panic(&err);
+    assert!(err.is_empty(), "{err}");
+}
+
+#[test]
+fn huge_budgets_are_refused_before_allocating() {
+    for (args, flag) in [
+        (vec!["optimize", "--pop", "18446744073709551615"], "--pop"),
+        (
+            vec!["optimize", "--problem", "zdt1", "--pop", "1000000000000"],
+            "--pop",
+        ),
+        (
+            vec!["optimize", "--problem", "zdt1", "--gens", "1000000000"],
+            "--gens",
+        ),
+        (
+            vec![
+                "optimize",
+                "--problem",
+                "zdt1",
+                "--pop",
+                "50000",
+                "--gens",
+                "50000",
+            ],
+            "evaluations",
+        ),
+        (vec!["study", "--pop", "18446744073709551615"], "--pop"),
+    ] {
+        let (code, _, err) = haulride(&args);
+        no_panic(&err);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn tiny_steps_and_huge_runs_are_refused() {
+    for (args, needle) in [
+        (vec!["simulate", "--dt", "1e-9"], "--dt"),
+        (
+            vec!["simulate", "--duration-s", "1e5", "--speed-kmh", "1"],
+            "integration steps",
+        ),
+        (
+            vec![
+                "simulate",
+                "--duration-s",
+                "20000",
+                "--dt",
+                "0.002",
+                "--output-hz",
+                "500",
+            ],
+            "--output-hz",
+        ),
+    ] {
+        let (code, _, err) = haulride(&args);
+        no_panic(&err);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn optimize_refuses_a_folder_that_holds_files_unless_forced() {
+    let dir = empty_dir("misuse-nonempty");
+    std::fs::write(dir.join("keypoints.json"), "{\"stale\": true}").unwrap();
+    let d = dir.to_str().unwrap();
+    let base = [
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "12",
+        "--gens",
+        "2",
+        "--out",
+        d,
+    ];
+    let (code, _, err) = haulride(&[&base[..], &["--quiet"]].concat());
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("already holds 1 file") && err.contains("--force"),
+        "{err}"
+    );
+    assert!(
+        dir.join("keypoints.json").exists(),
+        "a refused run touches nothing"
+    );
+    // --force replaces it: the earlier run's key points do not survive.
+    let (code, out, err) = haulride(&[&base[..], &["--force"]].concat());
+    assert_eq!(code, 0, "{err}");
+    assert!(!dir.join("keypoints.json").exists());
+    assert!(out.contains("wrote") && out.contains("pareto.csv"), "{out}");
+    assert!(!out.contains("keypoints"), "{out}");
+    assert!(!dir.join(".haulride.lock").exists(), "the lock is released");
+}
+
+#[test]
+fn a_second_run_into_a_locked_folder_is_refused() {
+    let dir = empty_dir("misuse-locked");
+    // This test process is alive: its pid in the lock file is a live run.
+    std::fs::write(dir.join(".haulride.lock"), std::process::id().to_string()).unwrap();
+    let d = dir.to_str().unwrap();
+    for args in [
+        vec![
+            "optimize",
+            "--problem",
+            "zdt1",
+            "--pop",
+            "12",
+            "--gens",
+            "2",
+            "--out",
+            d,
+        ],
+        vec!["study", "--quick", "--out", d],
+    ] {
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 2, "{err}");
+        assert!(
+            err.contains("another haulride run") && err.contains(&std::process::id().to_string()),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn resume_removes_temporaries_of_killed_writes() {
+    let dir = fresh_dir("misuse-temporaries");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "12",
+        "--gens",
+        "4",
+        "--out",
+        d,
+        "--quiet",
+        "--stop-after-gen",
+        "2",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    // A writer killed during the checkpoint write (its pid is long gone).
+    let stale = dir.join(".checkpoint.json.tmp-999999999-3");
+    std::fs::write(&stale, "{\"half\": ").unwrap();
+    let (code, _, err) = haulride(&["optimize", "--resume", d, "--quiet"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!stale.exists(), "the stale temporary is removed on resume");
+}
+
+#[test]
+fn an_unwritable_output_folder_is_found_before_computing() {
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "12",
+        "--gens",
+        "2",
+        "--out",
+        "/proc/haulride-cannot-write-here",
+    ]);
+    no_panic(&err);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("must be writable"), "{err}");
+    assert!(
+        !err.contains("optimising"),
+        "refused before the run starts: {err}"
+    );
+}
+
+#[test]
+fn evaluate_of_a_failed_design_exits_1_without_fake_numbers() {
+    let dir = empty_dir("misuse-evaluate");
+    let design = dir.join("bad.json");
+    std::fs::write(&design, r#"{"P_g0f_kpa": 9000}"#).unwrap();
+    let p = design.to_str().unwrap();
+    let (code, out, err) = haulride(&["evaluate", "--design", p, "--json"]);
+    assert_eq!(code, 1, "{err}");
+    assert!(
+        err.contains("cannot be evaluated") && err.contains("9000 kPa"),
+        "{err}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(v["failure"]
+        .as_str()
+        .unwrap()
+        .contains("no static equilibrium"));
+    assert!(v["cabin_accel_rms_mps2"].is_null() && v["violation_m"].is_null());
+    assert_eq!(v["feasible"], false);
+    assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
+    let (code, out, _) = haulride(&["evaluate", "--design", p]);
+    assert_eq!(code, 1);
+    assert!(!out.contains("inf") && !out.contains("NaN"), "{out}");
+}
+
+#[test]
+fn validate_refuses_seeds_that_wrap_around() {
+    let (code, _, err) = haulride(&["validate", "--seed", "18446744073709551615", "--seeds", "3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--seed") && err.contains("wrap"), "{err}");
+}
+
+fn wbv_log(dir: &Path, name: &str, text: String) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn wbv_refuses_a_rate_that_contradicts_the_time_column() {
+    let dir = empty_dir("misuse-wbv-fs");
+    let rows: String = (0..5000)
+        .map(|i| format!("{},{}\n", i as f64 / 500.0, (i as f64 * 0.3).sin()))
+        .collect();
+    let p = wbv_log(&dir, "log500.csv", format!("# 500 Hz\nt_s,az\n{rows}"));
+    let (code, _, err) = haulride(&["wbv", "--input", &p, "--column", "az", "--fs", "250"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--fs") && err.contains("time column `t_s`"),
+        "{err}"
+    );
+}
+
+#[test]
+fn wbv_refuses_non_physical_and_constant_signals() {
+    let dir = empty_dir("misuse-wbv-values");
+    let huge: String = (0..2000)
+        .map(|i| {
+            format!(
+                "{}\n",
+                if i == 700 {
+                    1e200
+                } else {
+                    0.1 * (i % 5) as f64
+                }
+            )
+        })
+        .collect();
+    let p = wbv_log(&dir, "huge.csv", format!("az\n{huge}"));
+    let (code, out, err) = haulride(&["wbv", "--input", &p, "--column", "az", "--fs", "100"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("sample 700") && err.contains("not physical"),
+        "{err}"
+    );
+    assert!(!out.contains("inf"), "{out}");
+    let flat: String = (0..2000).map(|_| "9.81\n").collect();
+    let p = wbv_log(&dir, "flat.csv", format!("az\n{flat}"));
+    let (code, _, err) = haulride(&["wbv", "--input", &p, "--column", "az", "--fs", "100"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("constant") && err.contains("dead or DC-only"),
+        "{err}"
+    );
+}
+
+#[test]
+fn simulate_json_keeps_the_speed_as_given() {
+    let (code, out, err) = haulride(&["simulate", "--duration-s", "3", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("\"speed_kmh\": 30.0,"), "{out}");
+}
+
+#[test]
+fn tiny_gas_pressures_are_printed_with_their_digits() {
+    let dir = empty_dir("misuse-tiny-pressure");
+    let design = dir.join("tiny.json");
+    std::fs::write(&design, r#"{"P_g0f_kpa": 1e-6}"#).unwrap();
+    let (code, _, err) = haulride(&["params", "--design", design.to_str().unwrap()]);
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("P_g0 = 1.000e-6 kPa"), "{err}");
+    assert!(!err.contains("P_g0 = 0 kPa"), "{err}");
+    let _ = read; // shared helper
+}
