@@ -7,7 +7,7 @@ use haulride::error::Error;
 use haulride::input::load::LoadCase;
 use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use haulride::sim::scenario::{road_length_for, Prepared};
-use haulride::sim::{CabinWbv, MeasurementPoint, Summary, MAX_DT, MIN_DT};
+use haulride::sim::{CabinWbv, MeasurementPoint, Summary, Validity, MAX_DT, MIN_DT};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -47,6 +47,11 @@ pub struct Args {
     /// Print the summary as JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Make a run that leaves the model's validity (large angles, tyres
+    /// mostly airborne, struts on their stops) an error (exit code 1)
+    /// instead of a warning.
+    #[arg(long)]
+    strict: bool,
 }
 
 /// `--point`: where in the cabin the vibration is evaluated.
@@ -70,6 +75,8 @@ struct Report<'a> {
     dt_s: f64,
     #[serde(flatten)]
     summary: &'a Summary,
+    /// Whether the run stayed inside the model's validity.
+    validity: &'a Validity,
     /// ISO 2631-1 evaluation; null when the run is too short for it.
     wbv: Option<&'a CabinWbv>,
     /// Why `wbv` is null.
@@ -111,6 +118,7 @@ pub fn run(a: Args) -> Result<()> {
     let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
     let wall = started.elapsed().as_secs_f64();
     let summary = Summary::new(&stats, &prepared.equilibrium);
+    let validity = Validity::of(&summary);
     // A run too short for ISO 2631-1 (under 2 s) is still a valid run: its
     // report says why there is no evaluation instead of failing.
     let (wbv, wbv_not_evaluated) =
@@ -132,6 +140,7 @@ pub fn run(a: Args) -> Result<()> {
         seed: a.road.seed,
         dt_s: dt,
         summary: &summary,
+        validity: &validity,
         wbv: wbv.as_ref(),
         wbv_not_evaluated,
     };
@@ -165,9 +174,24 @@ pub fn run(a: Args) -> Result<()> {
             (None, Some(why)) => outln!("whole-body vibration not evaluated: {why}"),
             (None, None) => {}
         }
+        if !validity.valid {
+            outln!();
+            out!("{}", validity.to_text());
+        }
         if let Some(dir) = &a.out {
             outln!();
             outln!("wrote {}/timeseries.csv and summary.json", dir.display());
+        }
+    }
+    if !validity.valid {
+        let text = validity.warnings.join("; ");
+        if a.strict {
+            return Err(crate::error::CliError::Failed(format!(
+                "--strict: the run leaves the model's validity: {text}"
+            )));
+        }
+        if a.json {
+            errln!("warning: the run leaves the model's validity: {text}");
         }
     }
     Ok(())

@@ -335,3 +335,75 @@ fn tiny_gas_pressures_are_printed_with_their_digits() {
     assert!(!err.contains("P_g0 = 0 kPa"), "{err}");
     let _ = read; // shared helper
 }
+
+#[test]
+fn runs_beyond_the_model_validity_are_flagged_and_strict_refuses_them() {
+    // The paper's road is inside the model's validity.
+    let (code, out, err) = haulride(&["simulate", "--duration-s", "10", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["validity"]["valid"], true, "{out}");
+    for road in [vec!["--road-class", "H"], vec!["--gd0", "1"]] {
+        let mut args = vec!["simulate", "--duration-s", "10", "--json"];
+        args.extend_from_slice(&road);
+        let (code, out, err) = haulride(&args);
+        assert_eq!(code, 0, "{road:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["validity"]["valid"], false, "{road:?}");
+        let warnings = v["validity"]["warnings"].to_string();
+        assert!(
+            warnings.contains("small-angle") && warnings.contains("off the ground"),
+            "{warnings}"
+        );
+        assert!(
+            err.contains("warning: the run leaves the model's validity"),
+            "{err}"
+        );
+        args.push("--strict");
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 1, "{road:?}: {err}");
+        assert!(err.contains("--strict"), "{err}");
+    }
+}
+
+#[test]
+fn a_road_file_in_millimetres_is_flagged_by_the_validity_block() {
+    let dir = empty_dir("misuse-road-mm");
+    let r = dir.join("r.csv");
+    let (code, _, err) = haulride(&["road", "--out", r.to_str().unwrap(), "--length-m", "400"]);
+    assert_eq!(code, 0, "{err}");
+    // Heights x 1000: the same profile in millimetres.
+    let mm: String = read(&r)
+        .lines()
+        .map(|l| {
+            match l
+                .split(',')
+                .map(str::parse::<f64>)
+                .collect::<Result<Vec<_>, _>>()
+            {
+                Ok(v) if v.len() == 3 => format!("{},{},{}\n", v[0], v[1] * 1e3, v[2] * 1e3),
+                _ => format!("{l}\n"),
+            }
+        })
+        .collect();
+    let r_mm = dir.join("r_mm.csv");
+    std::fs::write(&r_mm, mm).unwrap();
+    let p = r_mm.to_str().unwrap();
+    let (code, out, _) = haulride(&["simulate", "--road-file", p, "--duration-s", "10", "--json"]);
+    if code == 0 {
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["validity"]["valid"], false, "{out}");
+    } else {
+        // Or the run fails outright: never exit 0 with valid numbers.
+        assert!(code == 1 || code == 2, "{code}");
+    }
+    let (code, _, _) = haulride(&[
+        "simulate",
+        "--road-file",
+        p,
+        "--duration-s",
+        "10",
+        "--strict",
+    ]);
+    assert_ne!(code, 0);
+}

@@ -18,11 +18,13 @@ pub mod rk4;
 pub mod scenario;
 mod stats;
 mod summary;
+pub mod validity;
 mod wbv;
 
 pub use recorder::{Recorder, TimeSeries};
 pub use stats::{LaneStats, SeatWeighting, Statistics};
 pub use summary::{StrutSummary, Summary, TyreSummary};
+pub use validity::Validity;
 pub use wbv::{CabinWbv, MeasurementPoint};
 
 use crate::error::{Error, Result};
