@@ -2,7 +2,6 @@
 
 use crate::common::{positive, print_json, RoadArgs};
 use crate::error::{CliError, Result};
-use haulride::error::Error;
 use haulride::input::truck::TruckSpec;
 use haulride::road::source::{analyse, RoadSource};
 use haulride::road::write_csv;
@@ -52,12 +51,8 @@ pub fn run(a: Args) -> Result<()> {
             if a.out.as_os_str().is_empty() {
                 return Err(CliError::usage("--out", "\"\"", "must name a file"));
             }
-            let tmp = a.out.with_extension("csv.tmp");
-            write_csv(&profile, &tmp)?;
-            std::fs::rename(&tmp, &a.out).map_err(|e| Error::Write {
-                path: a.out.clone(),
-                source: e,
-            })?;
+            // Atomic, through the same writer as every other output.
+            write_csv(&profile, &a.out)?;
             (a.out.display().to_string(), Some(*gd0_m3))
         }
     };

@@ -407,3 +407,25 @@ fn a_road_file_in_millimetres_is_flagged_by_the_validity_block() {
     ]);
     assert_ne!(code, 0);
 }
+
+#[test]
+fn road_out_is_written_atomically_without_leftovers() {
+    let dir = empty_dir("misuse-road-atomic");
+    let r = dir.join("r.csv");
+    let (code, _, err) = haulride(&["road", "--out", r.to_str().unwrap(), "--length-m", "300"]);
+    assert_eq!(code, 0, "{err}");
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        vec!["r.csv".to_string()],
+        "no temporary is left beside it"
+    );
+    // A folder that does not exist: an error naming the file, no panic.
+    let (code, _, err) = haulride(&["road", "--out", "/proc/no-such-dir/r.csv"]);
+    no_panic(&err);
+    assert_ne!(code, 0);
+    assert!(err.contains("/proc/no-such-dir"), "{err}");
+}

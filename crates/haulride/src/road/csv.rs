@@ -47,15 +47,22 @@ pub fn write_csv_to<W: Write>(profile: &RoadProfile, out: W) -> std::io::Result<
     w.flush()
 }
 
-/// Writes `profile` to the file `path` as CSV, see [`write_csv_to`].
+/// Writes `profile` to the file `path` as CSV, see [`write_csv_to`],
+/// atomically (`haulride_io::write_atomic`: a temporary file named after
+/// the writer's process, renamed into place, so concurrent writers never
+/// collide and a failed write leaves neither a partial file nor a
+/// temporary behind).
 pub fn write_csv(profile: &RoadProfile, path: impl AsRef<Path>) -> Result<()> {
     let path = path.as_ref();
-    let io_err = |source| RoadError::Io {
+    let mut bytes = Vec::new();
+    write_csv_to(profile, &mut bytes).map_err(|source| RoadError::Io {
         file: path.display().to_string(),
         source,
-    };
-    let file = std::fs::File::create(path).map_err(io_err)?;
-    write_csv_to(profile, file).map_err(io_err)
+    })?;
+    haulride_io::write_atomic(path, &bytes).map_err(|e| RoadError::Io {
+        file: path.display().to_string(),
+        source: e.source,
+    })
 }
 
 /// Reads a measured profile from the CSV file `path`, see [`read_csv_str`].
