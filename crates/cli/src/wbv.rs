@@ -96,6 +96,16 @@ pub fn run(a: Args) -> Result<()> {
         }
         e => CliError::from(e),
     })?;
+    // A measured channel without any variation is a dead sensor or a
+    // DC-only channel: its crest factor and MTVV would be rounding noise.
+    if let Some(&first) = signal.first() {
+        if signal.len() > 1 && signal.iter().all(|&v| v == first) {
+            return Err(CliError::from(ComfortError::ConstantSignal {
+                value: first,
+                samples: signal.len(),
+            }));
+        }
+    }
     let summary = evaluate(&signal, fs, weighting, &exposure)?;
     let input = a.input.display().to_string();
     if a.json {

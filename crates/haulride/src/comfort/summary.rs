@@ -89,8 +89,10 @@ pub const MAX_ACCELERATION_MPS2: f64 = 1e4;
 /// is evaluated exactly as given (as the paper's unweighted r.m.s.).
 ///
 /// Errors: a bad rate or setting, a non-finite sample or one beyond
-/// [`MAX_ACCELERATION_MPS2`], a constant (dead or DC-only) signal, or a
-/// record shorter than 2 s or 100 samples.
+/// [`MAX_ACCELERATION_MPS2`], or a record shorter than 2 s or 100 samples.
+/// (A constant signal is evaluated: zero vibration. A measured log whose
+/// channel is constant is refused by the command line as a dead channel,
+/// [`ComfortError::ConstantSignal`].)
 pub fn evaluate(
     signal: &[f64],
     fs_hz: f64,
@@ -114,14 +116,6 @@ pub fn evaluate(
             value,
             limit: MAX_ACCELERATION_MPS2,
         });
-    }
-    if let Some(&first) = signal.first() {
-        if signal.len() > 1 && signal.iter().all(|&v| v == first) {
-            return Err(ComfortError::ConstantSignal {
-                value: first,
-                samples: signal.len(),
-            });
-        }
     }
     let duration_s = signal.len() as f64 / fs_hz;
     if signal.len() < MIN_EVALUATION_SAMPLES || duration_s < MIN_EVALUATION_S {
