@@ -104,7 +104,7 @@ impl fmt::Display for CliError {
             CliError::Threads(e) => write!(f, "cannot start the worker threads: {e}"),
             CliError::Output(e) => write!(f, "cannot write the standard output: {e}"),
             CliError::Failed(why) => write!(f, "{why}"),
-            CliError::Folder { error, hint } if hint.is_empty() => write!(f, "{error}"),
+            CliError::Folder { error, hint: "" } => write!(f, "{error}"),
             CliError::Folder { error, hint } => write!(f, "{error}; {hint}"),
             CliError::Library { error, hint } => match hint {
                 Some(h) => write!(f, "{error}; {h}"),

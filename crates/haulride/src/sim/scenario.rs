@@ -69,7 +69,7 @@ impl Prepared {
         crate::sim::check_run(road, profile, dt)?;
         let decimation = ((1.0 / dt) / output_hz).round().max(1.0);
         let samples = profile.duration / dt / decimation;
-        if !(samples <= MAX_OUTPUT_SAMPLES as f64) {
+        if samples.is_nan() || samples > MAX_OUTPUT_SAMPLES as f64 {
             return Err(Error::invalid(
                 "scenario",
                 "output_hz",

@@ -42,7 +42,7 @@ impl Validity {
             ("cabin roll", s.cabin_roll_rms_deg),
             ("cabin pitch", s.cabin_pitch_rms_deg),
         ] {
-            if !(rms <= rms_limit) {
+            if exceeds(rms, rms_limit) {
                 warnings.push(format!(
                     "{name} RMS {rms:.3} deg: its peaks (about {PEAK_TO_RMS} x RMS) pass the \
                      {MAX_ANGLE_DEG} deg the small-angle model is valid for"
@@ -52,7 +52,7 @@ impl Validity {
         let duration = s.duration_s.max(f64::MIN_POSITIVE);
         for t in &s.tyres {
             let f = t.liftoff_s / duration;
-            if !(f <= MAX_AIRBORNE_FRACTION) {
+            if exceeds(f, MAX_AIRBORNE_FRACTION) {
                 warnings.push(format!(
                     "tyre {} off the ground {:.0} % of the run (limit {:.0} %): the \
                      point-contact tyre model does not describe a truck in the air",
@@ -64,7 +64,7 @@ impl Validity {
         }
         for st in &s.struts {
             let f = (st.bottoming_s + st.end_stop_s) / duration;
-            if !(f <= MAX_END_STOP_FRACTION) {
+            if exceeds(f, MAX_END_STOP_FRACTION) {
                 warnings.push(format!(
                     "strut {} on its stops {:.0} % of the run (limit {:.0} %; stroke {:.0} to \
                      {:.0} mm): the motion is beyond the strut travel",
@@ -93,4 +93,9 @@ impl Validity {
         }
         t
     }
+}
+
+/// `value > limit`, a NaN counting as beyond any limit.
+fn exceeds(value: f64, limit: f64) -> bool {
+    value.is_nan() || value > limit
 }
