@@ -48,10 +48,10 @@ static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 fn install_interrupt_handler() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            eprintln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
             std::process::exit(130);
         }
-        eprintln!("\ninterrupt: finishing this iteration and writing a checkpoint (Ctrl-C again to stop at once)");
+        errln!("\ninterrupt: finishing this iteration and writing a checkpoint (Ctrl-C again to stop at once)");
     });
 }
 
@@ -61,7 +61,7 @@ pub fn run(a: Args) -> Result<()> {
         Some(dir) => {
             let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
             if !a.quiet {
-                eprintln!(
+                errln!(
                     "resuming the calibration in {} at iteration {} ({} evaluations so far)",
                     dir.display(),
                     cp.state.history.len(),
@@ -83,7 +83,7 @@ pub fn run(a: Args) -> Result<()> {
             let c = Calibrator::new(&truck, &text, &path.display().to_string())?;
             if !a.quiet {
                 let f = &c.calibration.file;
-                eprintln!(
+                errln!(
                     "calibrating {} against {} ({} targets, {} free parameters, road seeds {:?}, search seed {}) -> {}",
                     truck.name,
                     path.display(),
@@ -117,7 +117,7 @@ pub fn run(a: Args) -> Result<()> {
     let (ending, result) = cal.run(&dir, &mut observer)?;
     if ending == Ending::Stopped {
         bar.abandon();
-        eprintln!(
+        errln!(
             "stopped after iteration {}; continue with\n  haulride calibrate --resume {}",
             cal.state.history.len(),
             dir.display()
@@ -131,13 +131,13 @@ pub fn run(a: Args) -> Result<()> {
         return print_json(&result);
     }
     if !a.quiet {
-        println!("Residuals (mean over road seeds {:?}):\n", result.seeds);
-        println!("{}", residuals_markdown(&result));
+        outln!("Residuals (mean over road seeds {:?}):\n", result.seeds);
+        outln!("{}", residuals_markdown(&result));
         if !result.parameters.is_empty() {
-            println!("Parameters:\n\n{}", parameters_markdown(&result));
-            println!("Identifiability:\n\n{}", identifiability_markdown(&result));
+            outln!("Parameters:\n\n{}", parameters_markdown(&result));
+            outln!("Identifiability:\n\n{}", identifiability_markdown(&result));
         }
-        println!(
+        outln!(
             "calibrated truck: {}; all tables in {}",
             dir.join("calibrated.toml").display(),
             dir.display()

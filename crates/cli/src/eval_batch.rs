@@ -164,7 +164,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     haulride_io::write_atomic(&a.out, s.as_bytes())?;
     let feasible = outs.iter().filter(|o| o.feasible()).count();
-    eprintln!(
+    errln!(
         "{} designs on {} ({}, stroke margin {} mm) in {:.1} s on {} threads: {} feasible -> {}",
         outs.len(),
         spec.set.describe(),

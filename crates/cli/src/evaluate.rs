@@ -3,7 +3,7 @@
 //! summary.
 
 use crate::common::{print_json, TruckArgs};
-use crate::error::Result;
+use crate::error::{CliError, Result};
 use crate::options::CabinChoice;
 use haulride::input::design::{Design, DESIGN_KEYS};
 use haulride::suspension::{
@@ -58,24 +58,39 @@ pub fn run(a: Args) -> Result<()> {
     let evaluator = Evaluator::new(&truck, &scenario)?;
     let x = Design::of_truck(&truck);
     let o = evaluator.evaluate(&x);
+    // A design that failed (no equilibrium, a diverging run) has no
+    // objectives: they are null in the JSON, never inf or NaN.
+    let failed = o.failure.is_some();
+    let number = |v: f64| {
+        if failed || !v.is_finite() {
+            Value::Null
+        } else {
+            json!(v)
+        }
+    };
     let mut m = Map::new();
     for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
         m.insert(k.to_string(), json!(v));
     }
     for (k, v) in OBJECTIVE_NAMES.iter().zip(o.objectives) {
-        m.insert(k.to_string(), json!(v));
+        m.insert(k.to_string(), number(v));
     }
     for (k, v) in STROKE_NAMES.iter().zip(o.strokes_mm) {
-        m.insert(k.to_string(), json!(v));
+        m.insert(k.to_string(), number(v));
     }
-    m.insert("violation_m".into(), json!(o.violation));
-    m.insert("feasible".into(), json!(o.feasible()));
+    m.insert("violation_m".into(), number(o.violation));
+    m.insert("feasible".into(), json!(o.feasible() && !failed));
     m.insert("failure".into(), json!(o.failure));
     let value = Value::Object(m);
+    let failure = o
+        .failure
+        .as_ref()
+        .map(|f| CliError::Failed(format!("the design cannot be evaluated: {f}")));
     if a.json {
-        return print_json(&value);
+        print_json::<_, CliError>(&value)?;
+        return failure.map_or(Ok(()), Err);
     }
-    println!(
+    outln!(
         "haulride evaluate: {} ({}), empty 30 km/h + loaded 20 km/h, 50 s each, standard manoeuvres, \
          G_d(n0) = {:.0}e-6 m^3, road seed {}",
         truck.name,
@@ -83,19 +98,22 @@ pub fn run(a: Args) -> Result<()> {
         scenario.gd0_m3 * 1e6,
         scenario.road_seed
     );
-    println!();
+    outln!();
     for (k, v) in DESIGN_KEYS.iter().zip(o.x) {
-        println!("  {k:<22} {v:>10.3}");
+        outln!("  {k:<22} {v:>10.3}");
     }
-    println!();
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    outln!();
     let units = ["m/s^2", "deg", "deg"];
     for ((k, v), u) in OBJECTIVE_NAMES.iter().zip(o.objectives).zip(units) {
-        println!("  {k:<22} {v:>10.4} {u}");
+        outln!("  {k:<22} {v:>10.4} {u}");
     }
     for (k, v) in STROKE_NAMES.iter().zip(o.strokes_mm) {
-        println!("  {k:<22} {v:>10.1} mm");
+        outln!("  {k:<22} {v:>10.1} mm");
     }
-    println!(
+    outln!(
         "  stroke band {:.0}-{:.0} mm: {}",
         evaluator.stroke_band[0] * 1e3,
         evaluator.stroke_band[1] * 1e3,
@@ -105,9 +123,6 @@ pub fn run(a: Args) -> Result<()> {
             format!("left by {:.1} mm in total (infeasible)", o.violation * 1e3)
         }
     );
-    if let Some(f) = &o.failure {
-        println!("  failure: {f}");
-    }
     Ok(())
 }
 
@@ -159,14 +174,14 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
             "summary": summary,
         }));
     }
-    println!(
+    outln!(
         "haulride evaluate: {} ({}) on {}",
         truck.name,
         a.truck.label(),
         ev.spec.set.describe()
     );
-    println!();
-    println!(
+    outln!();
+    outln!(
         "{:>8} {:>10} {:>6} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10}  band",
         "seed",
         "G_d(n0)",
@@ -179,13 +194,13 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
         "min front",
         "min rear"
     );
-    println!(
+    outln!(
         "{:>8} {:>10} {:>6} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10}",
         "", "1e-6 m^3", "", "m/s^2", "deg", "deg", "mm", "mm", "mm", "mm"
     );
     for (l, s) in ev.labels().iter().zip(&o.scenarios) {
         let Some(s) = s else { continue };
-        println!(
+        outln!(
             "{:>8} {:>10.0} {:>6} {:>9.4} {:>9.4} {:>9.4} {:>10.1} {:>10.1} {:>10.1} {:>10.1}  {}",
             l.seed,
             l.gd0_m3 * 1e6,
@@ -204,11 +219,11 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
             }
         );
     }
-    println!();
+    outln!();
     let units = ["m/s^2", "deg", "deg"];
     for (i, (k, u)) in OBJECTIVE_NAMES.iter().zip(units).enumerate() {
         let st = summary.objective(i);
-        println!(
+        outln!(
             "  {k:<22} mean ± sd {} {u}, min {:.4}, max {:.4}",
             mean_sd(st, 4),
             st.min,
@@ -216,7 +231,7 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
         );
     }
     let band = ev.stroke_band_mm();
-    println!(
+    outln!(
         "  stroke band {:.0}-{:.0} mm kept on {} of {} scenarios ({:.0} %), worst excursion {:+.1} mm (seeds {})",
         band[0],
         band[1],

@@ -2,7 +2,6 @@
 
 use crate::common::{positive, print_json, RoadArgs};
 use crate::error::{CliError, Result};
-use haulride::error::Error;
 use haulride::input::truck::TruckSpec;
 use haulride::road::source::{analyse, RoadSource};
 use haulride::road::{gd0_for_iri, iri, write_csv, Iri, IRI_PER_SQRT_GD0};
@@ -69,12 +68,8 @@ pub fn run(a: Args) -> Result<()> {
             if a.out.as_os_str().is_empty() {
                 return Err(CliError::usage("--out", "\"\"", "must name a file"));
             }
-            let tmp = a.out.with_extension("csv.tmp");
-            write_csv(&profile, &tmp)?;
-            std::fs::rename(&tmp, &a.out).map_err(|e| Error::Write {
-                path: a.out.clone(),
-                source: e,
-            })?;
+            // Atomic, through the same writer as every other output.
+            write_csv(&profile, &a.out)?;
             (a.out.display().to_string(), Some(*gd0_m3))
         }
     };
@@ -93,38 +88,43 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!("haulride road: {}", report.source);
+    outln!("haulride road: {}", report.source);
     match requested {
-        Some(_) => println!(
+        Some(_) => outln!(
             "  wrote {} ({:.1} m, dx = {} m)",
-            report.file, report.length_m, report.dx_m
+            report.file,
+            report.length_m,
+            report.dx_m
         ),
-        None => println!(
+        None => outln!(
             "  read {} ({:.1} m, resampled to dx = {} m)",
-            report.file, report.length_m, report.dx_m
+            report.file,
+            report.length_m,
+            report.dx_m
         ),
     }
     let f = &report.fitted;
-    println!(
+    outln!(
         "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), ISO 8608 class {}",
         f.gd0_m3 * 1e6,
         f.left_gd0_m3 * 1e6,
         f.right_gd0_m3 * 1e6,
         f.class
     );
-    println!(
+    outln!(
         "  IRI (golden quarter-car, ASTM E1926) {:.2} m/km left, {:.2} m/km right",
         iri.iri_left_m_per_km, iri.iri_right_m_per_km
     );
     if let Some(v) = a.iri {
-        println!(
+        outln!(
             "  asked for IRI {v} m/km: G_d(n0) = ({v} / {IRI_PER_SQRT_GD0})^2 = {:.1}e-6 m^3",
             gd0_for_iri(v)? * 1e6
         );
     }
-    println!(
+    outln!(
         "  free-fit waviness w = {:.2} (left), {:.2} (right); ISO 8608 uses w = 2",
-        f.waviness[0], f.waviness[1]
+        f.waviness[0],
+        f.waviness[1]
     );
     Ok(())
 }

@@ -126,7 +126,7 @@ impl ScenarioArgs {
 pub fn print_training(study: &SuspensionStudy) {
     let spec = study.training_spec();
     if study.robust.is_some() {
-        eprintln!(
+        errln!(
             "training on {}; objectives aggregated by {}, stroke margin {} mm on every scenario, racing {}",
             spec.set.describe(),
             spec.aggregate.label(),
@@ -134,7 +134,7 @@ pub fn print_training(study: &SuspensionStudy) {
             if spec.racing { "on" } else { "off" }
         );
     }
-    eprintln!(
+    errln!(
         "held-out validation afterwards on {} roads (seeds {})",
         study.holdout_seeds.len(),
         seeds_text(&study.holdout_seeds)

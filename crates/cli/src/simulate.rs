@@ -9,7 +9,7 @@ use haulride::exposure::SeatAxes;
 use haulride::input::load::LoadCase;
 use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use haulride::sim::scenario::{road_length_for, Prepared};
-use haulride::sim::{CabinWbv, MeasurementPoint, Summary};
+use haulride::sim::{CabinWbv, MeasurementPoint, Summary, Validity, MAX_DT, MIN_DT};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -49,6 +49,11 @@ pub struct Args {
     /// Print the summary as JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Make a run that leaves the model's validity (large angles, tyres
+    /// mostly airborne, struts on their stops) an error (exit code 1)
+    /// instead of a warning.
+    #[arg(long)]
+    strict: bool,
 }
 
 /// `--point`: where in the cabin the vibration is evaluated.
@@ -72,6 +77,8 @@ struct Report<'a> {
     dt_s: f64,
     #[serde(flatten)]
     summary: &'a Summary,
+    /// Whether the run stayed inside the model's validity.
+    validity: &'a Validity,
     /// ISO 2631-1 evaluation; null when the run is too short for it.
     wbv: Option<&'a CabinWbv>,
     /// Why `wbv` is null.
@@ -126,7 +133,14 @@ pub fn run(a: Args) -> Result<()> {
     let load = a.load;
     let speed = positive("--speed-kmh", a.speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("--duration-s", a.duration_s, 1e5, "s")?;
-    let dt = positive("--dt", a.dt, 0.01, "s")?;
+    let dt = a.dt;
+    if !(dt.is_finite() && (MIN_DT..=MAX_DT).contains(&dt)) {
+        return Err(crate::error::CliError::usage(
+            "--dt",
+            dt,
+            format!("must be from {MIN_DT} to {MAX_DT} s"),
+        ));
+    }
     let output_hz = positive(
         "--output-hz",
         a.output_hz,
@@ -148,6 +162,7 @@ pub fn run(a: Args) -> Result<()> {
     let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
     let wall = started.elapsed().as_secs_f64();
     let summary = Summary::new(&stats, &prepared.equilibrium);
+    let validity = Validity::of(&summary);
     // A run too short for ISO 2631-1 (under 2 s) is still a valid run: its
     // report says why there is no evaluation instead of failing.
     let (wbv, wbv_not_evaluated) =
@@ -168,12 +183,14 @@ pub fn run(a: Args) -> Result<()> {
         haulride_version: env!("CARGO_PKG_VERSION"),
         truck: truck.name.clone(),
         load: load.to_string(),
-        speed_kmh: speed * 3.6,
+        // The user's value, not recomputed from m/s (30 km/h stays 30).
+        speed_kmh: a.speed_kmh,
         manoeuvres: manoeuvres.label(),
         road: source.describe(),
         seed: a.road.seed,
         dt_s: dt,
         summary: &summary,
+        validity: &validity,
         wbv: wbv.as_ref(),
         wbv_not_evaluated,
         seat_axes: seat_axes
@@ -187,51 +204,66 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         print_json::<_, crate::error::CliError>(&report)?;
     } else {
-        println!(
+        outln!(
             "haulride simulate: {} ({}), {}, {:.1} km/h, {} s, manoeuvres {}",
             truck.name,
             a.truck.label(),
             load,
-            speed * 3.6,
+            a.speed_kmh,
             duration,
             manoeuvres.label()
         );
-        println!(
+        outln!(
             "road: {}; dt = {} s ({:.2} s wall)",
             source.describe(),
             dt,
             wall
         );
-        println!();
-        print!("{}", summary.to_table());
-        println!();
+        outln!();
+        out!("{}", summary.to_table());
+        outln!();
         match (&wbv, &report.wbv_not_evaluated) {
-            (Some(w), _) => print!("{}", w.to_table()),
-            (None, Some(why)) => println!("whole-body vibration not evaluated: {why}"),
+            (Some(w), _) => out!("{}", w.to_table()),
+            (None, Some(why)) => outln!("whole-body vibration not evaluated: {why}"),
             (None, None) => {}
         }
         if let Some(e) = &seat_axes {
-            println!();
-            println!(
+            outln!();
+            outln!(
                 "three seat axes (seat {:+.2} m above the cabin CG; Wd, Wd, Wk; k = 1.4, 1.4, 1)",
                 truck.cabin.seat_z_m
             );
             for (i, ax) in ["x fore-aft", "y lateral", "z vertical"].iter().enumerate() {
-                println!(
+                outln!(
                     "  {ax:<11} a_w {:.4} m/s^2, VDV {:.4} m/s^1.75",
                     e.axes[i].a_w_mps2, e.axes[i].vdv_mps175
                 );
             }
-            println!(
+            outln!(
                 "  vector sum a_v {:.4} m/s^2, combined VDV {:.4} m/s^1.75, dominant axis {}",
                 e.a_v_mps2,
                 e.vdv_mps1_75,
                 e.dominant_axis.describe()
             );
         }
+        if !validity.valid {
+            outln!();
+            out!("{}", validity.to_text());
+        }
         if let Some(dir) = &a.out {
-            println!();
-            println!("wrote {}/timeseries.csv and summary.json", dir.display());
+            outln!();
+            outln!("wrote {}/timeseries.csv and summary.json", dir.display());
+        }
+    }
+    if !validity.valid {
+        let text = validity.warnings.join("; ");
+        if a.strict {
+            return Err(crate::error::CliError::Failed(format!(
+                "--strict: the run leaves the model's validity: {text}"
+            )));
+        }
+        if a.json {
+            errln!("warning: the run leaves the model's validity: {text}");
         }
     }
     Ok(())

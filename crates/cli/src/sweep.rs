@@ -204,14 +204,14 @@ pub fn run(a: Args) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    println!(
+    outln!(
         "haulride sweep: {} cells x {} seeds x {} s in {wall:.1} s; wrote {}/sweep.csv, sweep.json, sweep.svg",
         cells.len(),
         spec.seeds.len(),
         spec.duration_s,
         a.out.display()
     );
-    print!("{}", hours_table(&spec, &cells));
+    out!("{}", hours_table(&spec, &cells));
     Ok(())
 }
 

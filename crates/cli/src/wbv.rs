@@ -130,16 +130,22 @@ pub fn run(a: Args) -> Result<()> {
         1.0
     };
     let (weighting, exposure) = a.wbv.settings(k)?;
-    let time = match (&a.time_column, a.fs) {
-        (_, Some(fs)) => TimeBase::SampleRate(positive("--fs", fs, 1e6, "Hz")?),
-        (Some(t), None) => TimeBase::Column(t.clone()),
-        (None, None) => TimeBase::Column(DEFAULT_TIME_COLUMN.to_string()),
-    };
+    let time = time_base(&a)?;
     let time_column = match &time {
         TimeBase::Column(t) => Some(t.as_str()),
         TimeBase::SampleRate(_) => None,
     };
     let (signal, fs) = read_column(&a, &column, &time)?;
+    // A measured channel without any variation is a dead sensor or a
+    // DC-only channel: its crest factor and MTVV would be rounding noise.
+    if let Some(&first) = signal.first() {
+        if signal.len() > 1 && signal.iter().all(|&v| v == first) {
+            return Err(CliError::from(ComfortError::ConstantSignal {
+                value: first,
+                samples: signal.len(),
+            }));
+        }
+    }
     let summary = evaluate(&signal, fs, weighting, &exposure)?;
     let sickness = match weighting {
         Weighting::Wf => Some(motion_sickness(&signal, fs, exposure.daily_exposure_h)?),
@@ -173,25 +179,40 @@ pub fn run(a: Args) -> Result<()> {
         Some(t) => format!("from time column '{t}'"),
         None => "as given by --fs".to_string(),
     };
-    println!(
+    outln!(
         "haulride wbv: {input}, column '{column}', {} samples at {fs:.3} Hz ({rate})",
         signal.len()
     );
-    println!();
-    print!("{}", summary.to_table());
+    outln!();
+    out!("{}", summary.to_table());
     if let Some(m) = &sickness {
-        println!();
-        print!("{}", sickness_table(m));
+        outln!();
+        out!("{}", sickness_table(m));
     }
     if let Some(d) = &spine {
-        println!();
-        print!("{}", spine_table(d));
+        outln!();
+        out!("{}", spine_table(d));
     }
     Ok(())
 }
 
 /// The time base of the options.
 fn time_base(a: &Args) -> Result<TimeBase> {
+    if a.fs.is_some() {
+        // The log's own time base wins over a rate typed by hand: a 500 Hz
+        // log read at --fs 250 would give a_w 45 % low without a word.
+        if let Some(t) = time_column_in_header(&a.input) {
+            return Err(CliError::usage(
+                "--fs",
+                a.fs.unwrap_or_default(),
+                format!(
+                    "conflicts with the time column `{t}` of {}: the log's own time base is \
+                     used; leave out --fs (or name the time column with --time-column)",
+                    a.input.display()
+                ),
+            ));
+        }
+    }
     Ok(match (&a.time_column, a.fs) {
         (_, Some(fs)) => TimeBase::SampleRate(positive("--fs", fs, 1e6, "Hz")?),
         (Some(t), None) => TimeBase::Column(t.clone()),
@@ -325,39 +346,63 @@ fn run_triaxial(a: &Args, cols: &str) -> Result<()> {
             z: &e.axes[2],
         });
     }
-    println!(
+    outln!(
         "haulride wbv: {input}, columns x '{}', y '{}', z '{}', {} samples at {fs:.3} Hz",
         names[0],
         names[1],
         names[2],
         z.len()
     );
-    println!();
-    println!("ISO 2631-1 three-axis seat evaluation (Wd, Wd, Wk; k = 1.4, 1.4, 1)");
+    outln!();
+    outln!("ISO 2631-1 three-axis seat evaluation (Wd, Wd, Wk; k = 1.4, 1.4, 1)");
     for (i, ax) in ["x (fore-aft)", "y (lateral)", "z (vertical)"]
         .iter()
         .enumerate()
     {
-        println!(
+        outln!(
             "  {ax:<13} a_w {:.4} m/s^2  k a_w {:.4} m/s^2  VDV {:.4} m/s^1.75",
             e.axes[i].a_w_mps2,
             e.k[i] * e.axes[i].a_w_mps2,
             e.axes[i].vdv_mps175
         );
     }
-    println!("  vector sum a_v           {:.4} m/s^2", e.a_v_mps2);
-    println!("  combined VDV             {:.4} m/s^1.75", e.vdv_mps1_75);
-    println!(
+    outln!("  vector sum a_v           {:.4} m/s^2", e.a_v_mps2);
+    outln!("  combined VDV             {:.4} m/s^1.75", e.vdv_mps1_75);
+    outln!(
         "  dominant axis            {} (k a_w = {:.4} m/s^2)",
         e.dominant_axis.describe(),
         e.dominant_k_a_w_mps2
     );
-    println!();
-    println!("health guidance on the dominant axis (ISO 2631-1, 7.2.3):");
-    print!("{}", h.to_table());
-    println!();
-    print!("{}", sickness_table(&sickness));
-    println!();
-    print!("{}", spine_table(&spine));
+    outln!();
+    outln!("health guidance on the dominant axis (ISO 2631-1, 7.2.3):");
+    out!("{}", h.to_table());
+    outln!();
+    out!("{}", sickness_table(&sickness));
+    outln!();
+    out!("{}", spine_table(&spine));
     Ok(())
+}
+
+/// Names of a time column that `--fs` must not override.
+const TIME_COLUMN_NAMES: [&str; 4] = [DEFAULT_TIME_COLUMN, "time", "time_s", "t"];
+
+/// The time column in the header (first line) of `path`, if it has one; an
+/// unreadable file is left to the log reader to report.
+fn time_column_in_header(path: &std::path::Path) -> Option<String> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path).ok()?;
+    // The header is the first line that is neither blank nor a comment.
+    let line = std::io::BufReader::new(file)
+        .lines()
+        .take(1000)
+        .map_while(|l| l.ok())
+        .find(|l| {
+            let t = l.trim_start_matches('\u{feff}').trim();
+            !t.is_empty() && !t.starts_with('#')
+        })?;
+    line.trim_start_matches('\u{feff}')
+        .split(',')
+        .map(|c| c.trim().trim_matches('"'))
+        .find(|c| TIME_COLUMN_NAMES.iter().any(|t| c.eq_ignore_ascii_case(t)))
+        .map(str::to_string)
 }

@@ -6,6 +6,7 @@ mod calibrate;
 mod commands;
 mod common;
 mod exposure;
+mod misuse;
 mod optimize;
 mod robust;
 mod study;

@@ -73,6 +73,11 @@ pub struct WbvSummary {
     pub warnings: Vec<String>,
 }
 
+/// Largest acceleration magnitude [`evaluate`] accepts (m/s^2, about
+/// 1000 g): larger samples come from a wrong unit or a corrupt file, and
+/// their squares would overflow the metrics.
+pub const MAX_ACCELERATION_MPS2: f64 = 1e4;
+
 /// Checks a record for evaluation: a finite rate above zero, finite
 /// samples, at least [`MIN_EVALUATION_SAMPLES`] samples and
 /// [`MIN_EVALUATION_S`] seconds.
@@ -82,6 +87,17 @@ pub fn check_record(signal: &[f64], fs_hz: f64) -> Result<(), ComfortError> {
     }
     if let Some((index, &value)) = signal.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(ComfortError::NonFiniteSample { index, value });
+    }
+    if let Some((index, &value)) = signal
+        .iter()
+        .enumerate()
+        .find(|(_, v)| v.abs() > MAX_ACCELERATION_MPS2)
+    {
+        return Err(ComfortError::ImplausibleSample {
+            index,
+            value,
+            limit: MAX_ACCELERATION_MPS2,
+        });
     }
     let duration_s = signal.len() as f64 / fs_hz;
     if signal.len() < MIN_EVALUATION_SAMPLES || duration_s < MIN_EVALUATION_S {
@@ -106,8 +122,11 @@ pub fn check_record(signal: &[f64], fs_hz: f64) -> Result<(), ComfortError> {
 /// otherwise ring through the filter at the start. With `None` the signal
 /// is evaluated exactly as given (as the paper's unweighted r.m.s.).
 ///
-/// Errors: a bad rate or setting, a non-finite sample, or a record shorter
-/// than 2 s or 100 samples.
+/// Errors: a bad rate or setting, a non-finite sample or one beyond
+/// [`MAX_ACCELERATION_MPS2`], or a record shorter than 2 s or 100 samples.
+/// (A constant signal is evaluated: zero vibration. A measured log whose
+/// channel is constant is refused by the command line as a dead channel,
+/// [`ComfortError::ConstantSignal`].)
 pub fn evaluate(
     signal: &[f64],
     fs_hz: f64,
