@@ -196,7 +196,16 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
     );
     outln!(
         "{:>8} {:>10} {:>6} {:>9} {:>9} {:>9} {:>10} {:>10} {:>10} {:>10}",
-        "", "1e-6 m^3", "", "m/s^2", "deg", "deg", "mm", "mm", "mm", "mm"
+        "",
+        "1e-6 m^3",
+        "",
+        "m/s^2",
+        "deg",
+        "deg",
+        "mm",
+        "mm",
+        "mm",
+        "mm"
     );
     for (l, s) in ev.labels().iter().zip(&o.scenarios) {
         let Some(s) = s else { continue };

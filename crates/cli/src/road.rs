@@ -113,7 +113,8 @@ pub fn run(a: Args) -> Result<()> {
     );
     outln!(
         "  IRI (golden quarter-car, ASTM E1926) {:.2} m/km left, {:.2} m/km right",
-        iri.iri_left_m_per_km, iri.iri_right_m_per_km
+        iri.iri_left_m_per_km,
+        iri.iri_right_m_per_km
     );
     if let Some(v) = a.iri {
         outln!(

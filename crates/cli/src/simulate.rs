@@ -236,7 +236,8 @@ pub fn run(a: Args) -> Result<()> {
             for (i, ax) in ["x fore-aft", "y lateral", "z vertical"].iter().enumerate() {
                 outln!(
                     "  {ax:<11} a_w {:.4} m/s^2, VDV {:.4} m/s^1.75",
-                    e.axes[i].a_w_mps2, e.axes[i].vdv_mps175
+                    e.axes[i].a_w_mps2,
+                    e.axes[i].vdv_mps175
                 );
             }
             outln!(
