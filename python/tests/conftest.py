@@ -25,9 +25,14 @@ def cli():
                 check=True,
             )
 
-    def run(*args):
-        out = subprocess.run([exe, *map(str, args)], check=True, capture_output=True, text=True).stdout
-        return json.loads(out) if "--json" in args else out
+    def run(*args, failed_ok=False):
+        # A design that cannot be evaluated exits 1 with its JSON (failure
+        # set, no numbers) on stdout; callers comparing such designs pass
+        # failed_ok.
+        p = subprocess.run([exe, *map(str, args)], capture_output=True, text=True)
+        if p.returncode != 0 and not (failed_ok and p.returncode == 1):
+            raise subprocess.CalledProcessError(p.returncode, p.args, p.stdout, p.stderr)
+        return json.loads(p.stdout) if "--json" in args else p.stdout
 
     return run
 

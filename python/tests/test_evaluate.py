@@ -29,7 +29,7 @@ def same(ours, cli_values):
 def cli_eval(cli, tmp_path, x, *extra):
     p = tmp_path / "design.json"
     p.write_text(json.dumps(dict(zip(KEYS, map(float, x)))))
-    return cli("evaluate", "--design", p, "--json", *extra)
+    return cli("evaluate", "--design", p, "--json", *extra, failed_ok=True)
 
 
 def test_constants_match_the_cli(cli):
@@ -51,7 +51,12 @@ def test_same_numbers_as_the_cli(cli, tmp_path, seed, cabin):
         c = cli_eval(cli, tmp_path, x, "--road-seed", seed, "--cabin-objective", cabin)
         same(r["F"][i], [c[k] for k in haulride.OBJECTIVE_NAMES])
         same(r["strokes"][i], [c[k] for k in haulride.STROKE_NAMES])
-        same([r["violation"][i]], [c["violation_m"]])
+        if c["failure"]:
+            # The CLI prints no number for a design it cannot evaluate; the
+            # bindings keep the optimiser's positive penalty violation.
+            assert c["violation_m"] is None and r["violation"][i] > 0
+        else:
+            same([r["violation"][i]], [c["violation_m"]])
         assert bool(r["feasible"][i]) == c["feasible"]
         assert r["failure"][i] == c["failure"]
 
