@@ -34,16 +34,7 @@ pub struct SuspensionProblem {
 impl SuspensionProblem {
     /// Converts an outcome into the optimiser's evaluation.
     pub fn to_evaluation(o: &DesignOutcome) -> Evaluation {
-        let finite = |v: f64, fallback: f64| if v.is_finite() { v } else { fallback };
-        Evaluation {
-            objectives: o
-                .objectives
-                .iter()
-                .map(|&v| finite(v, FAILED_OBJECTIVE))
-                .collect(),
-            violation: finite(o.violation, super::FAILED_RUN_PENALTY),
-            extras: o.strokes_mm.iter().map(|&v| finite(v, 0.0)).collect(),
-        }
+        finite_evaluation(&o.objectives, o.violation, &o.strokes_mm)
     }
 }
 
@@ -67,5 +58,26 @@ impl Problem for SuspensionProblem {
             .iter()
             .map(SuspensionProblem::to_evaluation)
             .collect()
+    }
+}
+
+/// The optimiser's evaluation of a design's objectives, constraint
+/// violation (m) and strokes (mm), with every non-finite value (a failed
+/// run) replaced by its penalty: [`FAILED_OBJECTIVE`] for an objective,
+/// [`super::FAILED_RUN_PENALTY`] for the violation, 0 for a stroke. The
+/// optimiser ranks only finite numbers.
+pub(crate) fn finite_evaluation(
+    objectives: &[f64; 3],
+    violation: f64,
+    strokes_mm: &[f64; 4],
+) -> Evaluation {
+    let finite = |v: f64, fallback: f64| if v.is_finite() { v } else { fallback };
+    Evaluation {
+        objectives: objectives
+            .iter()
+            .map(|&v| finite(v, FAILED_OBJECTIVE))
+            .collect(),
+        violation: finite(violation, super::FAILED_RUN_PENALTY),
+        extras: strokes_mm.iter().map(|&v| finite(v, 0.0)).collect(),
     }
 }

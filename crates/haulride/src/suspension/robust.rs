@@ -27,7 +27,7 @@
 
 use super::aggregate::Aggregate;
 use super::evaluate::{DesignOutcome, Evaluator, FAILED_RUN_PENALTY};
-use super::problem::FAILED_OBJECTIVE;
+use super::problem::finite_evaluation;
 use super::scenario_set::{ScenarioLabel, ScenarioSet};
 use crate::error::{Error, Result};
 use crate::input::truck::TruckSpec;
@@ -315,16 +315,7 @@ impl ScenarioProblem {
     /// Converts an outcome into the optimiser's evaluation (finite values
     /// only, as [`super::SuspensionProblem::to_evaluation`]).
     pub fn to_evaluation(o: &RobustOutcome) -> Evaluation {
-        let finite = |v: f64, fallback: f64| if v.is_finite() { v } else { fallback };
-        Evaluation {
-            objectives: o
-                .objectives
-                .iter()
-                .map(|&v| finite(v, FAILED_OBJECTIVE))
-                .collect(),
-            violation: finite(o.violation, FAILED_RUN_PENALTY),
-            extras: o.strokes_mm.iter().map(|&v| finite(v, 0.0)).collect(),
-        }
+        finite_evaluation(&o.objectives, o.violation, &o.strokes_mm)
     }
 }
 
