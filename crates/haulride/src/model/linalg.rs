@@ -1,6 +1,8 @@
 //! Small dense linear algebra for the 10x10 problems of the vehicle model
 //! (Newton steps, natural frequencies). No allocation, no dependencies.
 
+use std::ops::IndexMut;
+
 use super::equations::N_DOF;
 
 /// Solves `a x = b` by Gaussian elimination with partial pivoting;
@@ -35,15 +37,13 @@ pub fn solve(mut a: [[f64; N_DOF]; N_DOF], mut b: [f64; N_DOF]) -> Option<[f64; 
     Some(x)
 }
 
-/// Eigenvalues and eigenvectors of a symmetric matrix by cyclic Jacobi
-/// rotations. Returns `(values, vectors)` with `vectors[k]` the k-th
-/// eigenvector (unit length), sorted by ascending value.
-pub fn symmetric_eigen(mut a: [[f64; N_DOF]; N_DOF]) -> ([f64; N_DOF], [[f64; N_DOF]; N_DOF]) {
-    let n = N_DOF;
-    let mut v = [[0.0; N_DOF]; N_DOF];
-    for (i, row) in v.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
+/// Cyclic Jacobi rotations of the symmetric matrix `a` (rows of any
+/// indexable kind: fixed-size arrays or vectors) until its off-diagonal
+/// part vanishes; the rotations are accumulated into `v` (start with the
+/// identity), whose columns become the eigenvectors of the values left on
+/// the diagonal of `a`.
+pub(crate) fn jacobi_diagonalise<R: IndexMut<usize, Output = f64>>(a: &mut [R], v: &mut [R]) {
+    let n = a.len();
     for _sweep in 0..100 {
         let off: f64 = (0..n)
             .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
@@ -84,6 +84,18 @@ pub fn symmetric_eigen(mut a: [[f64; N_DOF]; N_DOF]) -> ([f64; N_DOF], [[f64; N_
             }
         }
     }
+}
+
+/// Eigenvalues and eigenvectors of a symmetric matrix by cyclic Jacobi
+/// rotations. Returns `(values, vectors)` with `vectors[k]` the k-th
+/// eigenvector (unit length), sorted by ascending value.
+pub fn symmetric_eigen(mut a: [[f64; N_DOF]; N_DOF]) -> ([f64; N_DOF], [[f64; N_DOF]; N_DOF]) {
+    let n = N_DOF;
+    let mut v = [[0.0; N_DOF]; N_DOF];
+    for (i, row) in v.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    jacobi_diagonalise(&mut a, &mut v);
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| a[i][i].total_cmp(&a[j][j]));
     let mut values = [0.0; N_DOF];

@@ -8,7 +8,7 @@ pub mod batch;
 pub mod elements;
 mod equations;
 mod equilibrium;
-mod linalg;
+pub(crate) mod linalg;
 mod modes;
 pub mod params;
 
