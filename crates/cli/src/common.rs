@@ -227,3 +227,39 @@ pub fn set_threads(threads: Option<usize>) -> Result<()> {
     }
     Ok(())
 }
+
+/// The three-axis figures that `simulate` (at the seat) and `wbv --columns`
+/// (of a measured log) both report, under the same JSON keys: the vector
+/// sum `a_v` (ISO 2631-1 8.2.3), the combined VDV, `a_w` and VDV per axis
+/// (VDV without k) and the axis with the largest `k a_w`.
+#[derive(serde::Serialize)]
+pub struct AxesJson {
+    a_v_mps2: f64,
+    vdv_mps1_75: f64,
+    a_wx_mps2: f64,
+    a_wy_mps2: f64,
+    a_wz_mps2: f64,
+    vdv_x_mps1_75: f64,
+    vdv_y_mps1_75: f64,
+    vdv_z_mps1_75: f64,
+    dominant_axis: &'static str,
+    dominant_k_a_w_mps2: f64,
+}
+
+impl AxesJson {
+    /// The figures of `e`.
+    pub fn of(e: &haulride::comfort::TriaxialEvaluation) -> AxesJson {
+        AxesJson {
+            a_v_mps2: e.a_v_mps2,
+            vdv_mps1_75: e.vdv_mps1_75,
+            a_wx_mps2: e.axes[0].a_w_mps2,
+            a_wy_mps2: e.axes[1].a_w_mps2,
+            a_wz_mps2: e.axes[2].a_w_mps2,
+            vdv_x_mps1_75: e.axes[0].vdv_mps175,
+            vdv_y_mps1_75: e.axes[1].vdv_mps175,
+            vdv_z_mps1_75: e.axes[2].vdv_mps175,
+            dominant_axis: e.dominant_axis.name(),
+            dominant_k_a_w_mps2: e.dominant_k_a_w_mps2,
+        }
+    }
+}

@@ -1,6 +1,6 @@
 //! `haulride simulate`: one run, summary table or JSON, optional CSV/JSON files.
 
-use crate::common::{positive, print_json, RoadArgs, TruckArgs, WbvArgs};
+use crate::common::{positive, print_json, AxesJson, RoadArgs, TruckArgs, WbvArgs};
 use crate::error::Result;
 use haulride::comfort::ComfortError;
 use haulride::comfort::TriaxialEvaluation;
@@ -95,16 +95,8 @@ struct Report<'a> {
 struct SeatAxesReport {
     /// Seat height above the cabin CG (m), truck key cabin.seat_z_m.
     seat_z_m: f64,
-    a_v_mps2: f64,
-    vdv_mps1_75: f64,
-    a_wx_mps2: f64,
-    a_wy_mps2: f64,
-    a_wz_mps2: f64,
-    vdv_x_mps1_75: f64,
-    vdv_y_mps1_75: f64,
-    vdv_z_mps1_75: f64,
-    dominant_axis: &'static str,
-    dominant_k_a_w_mps2: f64,
+    #[serde(flatten)]
+    axes: AxesJson,
     hours_to_enter_zone: Option<f64>,
     hours_to_leave_zone: Option<f64>,
 }
@@ -113,16 +105,7 @@ fn seat_axes_report(e: &TriaxialEvaluation, seat_z_m: f64) -> SeatAxesReport {
     let h = e.health();
     SeatAxesReport {
         seat_z_m,
-        a_v_mps2: e.a_v_mps2,
-        vdv_mps1_75: e.vdv_mps1_75,
-        a_wx_mps2: e.axes[0].a_w_mps2,
-        a_wy_mps2: e.axes[1].a_w_mps2,
-        a_wz_mps2: e.axes[2].a_w_mps2,
-        vdv_x_mps1_75: e.axes[0].vdv_mps175,
-        vdv_y_mps1_75: e.axes[1].vdv_mps175,
-        vdv_z_mps1_75: e.axes[2].vdv_mps175,
-        dominant_axis: e.dominant_axis.name(),
-        dominant_k_a_w_mps2: e.dominant_k_a_w_mps2,
+        axes: AxesJson::of(e),
         hours_to_enter_zone: h.hours_to_enter_zone,
         hours_to_leave_zone: h.hours_to_leave_zone,
     }

@@ -1,6 +1,6 @@
 //! `haulride wbv`: ISO 2631-1 evaluation of a measured acceleration log.
 
-use crate::common::{positive, print_json, WbvArgs};
+use crate::common::{positive, print_json, AxesJson, WbvArgs};
 use crate::error::{CliError, Result};
 use haulride::comfort::triaxial::K_HEALTH;
 use haulride::comfort::{
@@ -87,21 +87,9 @@ struct TriaxialReport<'a> {
     duration_s: f64,
     /// Axis factors k_x, k_y, k_z.
     k: [f64; 3],
-    /// Vector sum (m/s^2), ISO 2631-1 8.2.3.
-    a_v_mps2: f64,
-    /// Combined VDV (m/s^1.75).
-    vdv_mps1_75: f64,
-    /// Per-axis weighted r.m.s. (m/s^2).
-    a_wx_mps2: f64,
-    a_wy_mps2: f64,
-    a_wz_mps2: f64,
-    /// Per-axis VDV (m/s^1.75), without k.
-    vdv_x_mps1_75: f64,
-    vdv_y_mps1_75: f64,
-    vdv_z_mps1_75: f64,
-    /// The axis with the largest k a_w.
-    dominant_axis: &'static str,
-    dominant_k_a_w_mps2: f64,
+    /// a_v, VDV and a_w per axis, the dominant axis.
+    #[serde(flatten)]
+    axes: AxesJson,
     /// Annex B zone of the dominant axis and the hours to its limits.
     zone: &'a str,
     hours_to_enter_zone: Option<f64>,
@@ -324,16 +312,7 @@ fn run_triaxial(a: &Args, cols: &str) -> Result<()> {
             fs_hz: fs,
             duration_s: e.axes[2].duration_s,
             k: e.k,
-            a_v_mps2: e.a_v_mps2,
-            vdv_mps1_75: e.vdv_mps1_75,
-            a_wx_mps2: e.axes[0].a_w_mps2,
-            a_wy_mps2: e.axes[1].a_w_mps2,
-            a_wz_mps2: e.axes[2].a_w_mps2,
-            vdv_x_mps1_75: e.axes[0].vdv_mps175,
-            vdv_y_mps1_75: e.axes[1].vdv_mps175,
-            vdv_z_mps1_75: e.axes[2].vdv_mps175,
-            dominant_axis: e.dominant_axis.name(),
-            dominant_k_a_w_mps2: e.dominant_k_a_w_mps2,
+            axes: AxesJson::of(&e),
             zone: &h.zone,
             hours_to_enter_zone: h.hours_to_enter_zone,
             hours_to_leave_zone: h.hours_to_leave_zone,
