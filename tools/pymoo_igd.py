@@ -5,11 +5,13 @@ with `pip install pymoo==0.6.2`:
 
     cargo run --release -p haulride-optim --example igd_table -- \
         --algorithm nsga2 --seeds 1 --gens 2 --fronts /tmp/fronts
-    python tools/pymoo_igd.py /tmp/fronts nsga2 5 zdt1,bnh,tnk,osy
+    python tools/pymoo_igd.py /tmp/fronts nsga2 5 zdt1,bnh,tnk,osy [runs.csv]
 
 Prints, per problem, the IGD of each seed against haulride's
 `true_front(1000)` (the file DIR/<name>.csv) and against pymoo's own
-`pareto_front()` where pymoo has one.
+`pareto_front()` where pymoo has one. With a fifth argument, every
+(algorithm, problem, seed, IGD) row is also written to that CSV file, in
+the format of `igd_table --runs` (for `tools/compare_igd.py`).
 """
 import sys
 import time
@@ -23,6 +25,9 @@ from pymoo.problems import get_problem
 from pymoo.util.ref_dirs import get_reference_directions
 
 fronts_dir, algorithm, n_seeds, problems = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4].split(",")
+runs = open(sys.argv[5], "w") if len(sys.argv) > 5 else None
+if runs:
+    runs.write("algorithm,problem,seed,igd,front_size\n")
 for name in problems:
     problem = get_problem(name)
     ours = np.loadtxt(f"{fronts_dir}/{name}.csv", delimiter=",")
@@ -41,6 +46,9 @@ for name in problems:
         res = minimize(problem, alg, ("n_gen", 250), seed=seed, verbose=False)
         F = res.F if res.F is not None else np.empty((0, problem.n_obj))
         values.append(IGD(ours)(F))
+        if runs:
+            runs.write(f"pymoo-{algorithm},{name},{seed},{values[-1]!r},{len(F)}\n")
+            runs.flush()
         if theirs is not None:
             values_pf.append(IGD(theirs)(F))
     line = f"{name}: median IGD {np.median(values):.5f} on haulride's front, seeds {np.round(values, 5).tolist()}"

@@ -5,7 +5,8 @@
 //! cargo run --release -p haulride-optim --example igd_table -- \
 //!     [--algorithm nsga2|nsga3|both] [--seeds 11] [--pop 100] [--gens 250] \
 //!     [--problems zdt1,zdt2,...] [--runs runs.csv] [--fronts DIR] \
-//!     [--keep-duplicates] [--p-mutate-child 0.9]
+//!     [--keep-duplicates] [--p-mutate-child 0.9] [--tournament rank] \
+//!     [--stable-ties] [--reference-fronts DIR]
 //! ```
 //!
 //! Generations count the initial population (250 x 100 = 25,000
@@ -14,8 +15,15 @@
 //! population. `--runs` writes every (algorithm, problem, seed, IGD) row;
 //! `--fronts DIR` writes each problem's reference front as `DIR/<name>.csv`
 //! (for measuring another optimiser against the same fronts);
-//! `--keep-duplicates` turns duplicate elimination off.
+//! `--reference-fronts DIR` scores against `DIR/<name>.csv` instead, where
+//! that file exists (for example pymoo's own `pareto_front()`);
+//! `--keep-duplicates` turns duplicate elimination off; `--tournament rank`
+//! uses Deb's crowded comparison (rank before crowding) instead of pymoo's
+//! dominance-then-crowding tournament; `--stable-ties` cuts the last front
+//! with ties in index order instead of random order (the last three are
+//! NSGA-II settings, for the ablation table of `docs/optimiser.md`).
 
+use haulride_optim::selection::TournamentRule;
 use haulride_optim::{by_name, igd, minimize, AlgorithmConfig, PopulationState, Termination};
 use rayon::prelude::*;
 use std::fmt::Write;
@@ -31,6 +39,12 @@ fn main() {
     let keep_duplicates = args.iter().any(|a| a == "--keep-duplicates");
     let p_child: Option<f64> =
         get("--p-mutate-child").map(|v| v.parse().expect("--p-mutate-child"));
+    let rank_tournament = match get("--tournament").as_deref() {
+        None | Some("dominance") => false,
+        Some("rank") => true,
+        Some(other) => panic!("--tournament {other}: expected rank or dominance"),
+    };
+    let stable_ties = args.iter().any(|a| a == "--stable-ties");
     let seeds: u64 = get("--seeds").map_or(11, |v| v.parse().expect("--seeds"));
     let pop: usize = get("--pop").map_or(100, |v| v.parse().expect("--pop"));
     let gens: usize = get("--gens").map_or(250, |v| v.parse().expect("--gens"));
@@ -55,6 +69,22 @@ fn main() {
             std::fs::write(format!("{dir}/{name}.csv"), s).expect("write front");
         }
     }
+    let reference_dir = get("--reference-fronts");
+    let reference_front = |name: &str, problem: &dyn haulride_optim::TestProblem| {
+        let file = reference_dir
+            .as_ref()
+            .map(|dir| format!("{dir}/{name}.csv"))
+            .filter(|f| std::path::Path::new(f).exists());
+        match file {
+            None => problem.true_front(1000),
+            Some(f) => std::fs::read_to_string(&f)
+                .expect("read reference front")
+                .lines()
+                .filter(|l| !l.trim().is_empty())
+                .map(|l| l.split(',').map(|v| v.trim().parse().expect("number")).collect())
+                .collect(),
+        }
+    };
     let jobs: Vec<(String, String, u64)> = algorithms
         .iter()
         .flat_map(|a| {
@@ -68,8 +98,14 @@ fn main() {
         .map(|(a, p, seed)| {
             let problem = by_name(p).expect("problem name");
             let mut config = AlgorithmConfig::by_name(a, pop, *seed).expect("algorithm name");
-            if let (Some(p), AlgorithmConfig::Nsga2(c)) = (p_child, &mut config) {
-                c.p_mutate_child = p;
+            if let AlgorithmConfig::Nsga2(c) = &mut config {
+                if let Some(p) = p_child {
+                    c.p_mutate_child = p;
+                }
+                if rank_tournament {
+                    c.tournament = TournamentRule::RankThenCrowding;
+                }
+                c.random_ties = !stable_ties;
             }
             if keep_duplicates {
                 match &mut config {
@@ -86,7 +122,8 @@ fn main() {
             )
             .expect("run");
             let front = state.pareto_front();
-            let value = igd(&front.objectives(), &problem.true_front(1000)).unwrap_or(f64::NAN);
+            let value =
+                igd(&front.objectives(), &reference_front(p, &*problem)).unwrap_or(f64::NAN);
             (a.clone(), p.clone(), *seed, value, front.len())
         })
         .collect();

@@ -3,12 +3,16 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::OptimError;
+use super::selection::TournamentRule;
 
 /// All parameters of [`super::nsga2::Nsga2`]. The defaults are those of
-/// Deb et al. 2002, Section V (crossover probability 0.9, mutation
-/// probability `1/n_var`, `eta_c = 15` as in pymoo/Deb's later code,
-/// `eta_m = 20`) with a population of 100, and pymoo's elimination of
-/// duplicate offspring. How long it runs is a [`crate::Termination`].
+/// pymoo 0.6's NSGA-II, which keeps Deb et al. 2002, Section V (crossover
+/// probability 0.9, mutation probability `1/n_var`, `eta_c = 15`,
+/// `eta_m = 20`) and adds: a child is mutated with probability 0.9,
+/// duplicate offspring are eliminated, the tournament compares feasible
+/// non-dominated parents by crowding alone, and ties are cut at random
+/// (`docs/optimiser.md` measures each). Population 100. How long it runs is
+/// a [`crate::Termination`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Nsga2Config {
@@ -33,6 +37,12 @@ pub struct Nsga2Config {
     /// offspring and mate again for the missing ones (pymoo's default,
     /// see [`crate::operators::make_offspring`]).
     pub eliminate_duplicates: bool,
+    /// How a tournament between two feasible, mutually non-dominated
+    /// parents is decided (see [`TournamentRule`]).
+    pub tournament: TournamentRule,
+    /// Break ties in crowding distance at random when the last front is
+    /// cut (pymoo), instead of by index.
+    pub random_ties: bool,
 }
 
 impl Default for Nsga2Config {
@@ -44,8 +54,10 @@ impl Default for Nsga2Config {
             p_c: 0.9,
             eta_m: 20.0,
             p_m: None,
-            p_mutate_child: 1.0,
+            p_mutate_child: 0.9,
             eliminate_duplicates: true,
+            tournament: TournamentRule::DominanceThenCrowding,
+            random_ties: true,
         }
     }
 }

@@ -15,7 +15,7 @@ use super::operators::{make_offspring, Sampling, UniformSampling};
 use super::problem::{
     check_evaluation, evaluate_population, validated_bounds, Evaluation, Problem,
 };
-use super::selection::tournament_selection;
+use super::selection::{tournament_selection, Contestants};
 use super::state::{GenerationRecord, Nsga2State};
 use super::survival::{rank_and_crowding, rank_and_crowding_survival};
 use crate::algorithm::{Algorithm, PopulationState};
@@ -52,12 +52,16 @@ impl Nsga2 {
             child_probability: self.config.p_mutate_child,
         };
         let evaluations = evaluations_of(&state.population);
+        let contestants = Contestants {
+            evaluations: &evaluations,
+            rank: &state.rank,
+            crowding: &state.crowding,
+        };
         let select = |missing: usize, rng: &mut Rng| {
             tournament_selection(
                 2 * missing.div_ceil(2),
-                &evaluations,
-                &state.rank,
-                &state.crowding,
+                &contestants,
+                self.config.tournament,
                 rng,
             )
         };
@@ -167,7 +171,9 @@ impl Algorithm for Nsga2 {
 
         let merged: Vec<&Individual> = state.population.iter().chain(&offspring).collect();
         let merged_evaluations: Vec<&Evaluation> = merged.iter().map(|i| &i.evaluation).collect();
-        let survivors = rank_and_crowding_survival(&merged_evaluations, self.config.pop_size);
+        let tie_break = self.config.random_ties.then_some(&mut rng);
+        let survivors =
+            rank_and_crowding_survival(&merged_evaluations, self.config.pop_size, tie_break);
         let population: Vec<Individual> = survivors
             .indices
             .iter()

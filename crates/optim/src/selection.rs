@@ -1,11 +1,30 @@
-//! Mating selection: binary tournaments with the crowded-comparison
-//! operator and Deb's constraint-domination rule.
+//! Mating selection: binary tournaments with Deb's constraint-domination
+//! rule, then either Pareto dominance and crowding (pymoo) or the
+//! crowded-comparison operator (Deb et al. 2002).
 
 use std::cmp::Ordering;
+
+use serde::{Deserialize, Serialize};
 
 use super::dominance::constraint_dominates;
 use super::problem::Evaluation;
 use crate::rng::Rng;
+
+/// How two feasible competitors of a binary tournament that do not
+/// dominate each other are compared.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TournamentRule {
+    /// The larger crowding distance wins, whatever the ranks (pymoo 0.6's
+    /// `comp_by_dom_and_crowding`, its NSGA-II default). Crowding distances
+    /// of different fronts are compared as numbers.
+    #[default]
+    DominanceThenCrowding,
+    /// The lower non-domination rank wins, then the larger crowding
+    /// distance: the crowded-comparison operator `≺n` of Deb et al. 2002,
+    /// Section III-C.
+    RankThenCrowding,
+}
 
 /// A random permutation of `0..n` (Fisher–Yates, drawing `n - 1` numbers).
 pub fn random_permutation(n: usize, rng: &mut Rng) -> Vec<usize> {
@@ -17,33 +36,50 @@ pub fn random_permutation(n: usize, rng: &mut Rng) -> Vec<usize> {
     p
 }
 
+/// The population a tournament draws from: each member's evaluation,
+/// non-domination rank and crowding distance.
+#[derive(Clone, Copy, Debug)]
+pub struct Contestants<'a> {
+    /// Evaluation of every member.
+    pub evaluations: &'a [&'a Evaluation],
+    /// Non-domination rank of every member (0 = first front).
+    pub rank: &'a [usize],
+    /// Crowding distance of every member within its front.
+    pub crowding: &'a [f64],
+}
+
 /// Winner of a binary tournament between members `a` and `b`.
 ///
 /// In order: (1) constraint domination decides (feasible beats infeasible;
 /// of two infeasible the smaller violation wins; of two feasible the
-/// Pareto-dominating one wins), as in Deb's reference `tselect`; (2) the
-/// lower non-domination rank wins and (3) the larger crowding distance wins
-/// — the crowded-comparison operator `≺n` of Deb et al. 2002, Section III-C;
-/// (4) a fair coin (one draw) decides a complete tie. Draws happen only in
-/// case (4).
+/// Pareto-dominating one wins), as in Deb's reference `tselect`; (2) with
+/// [`TournamentRule::RankThenCrowding`] the lower non-domination rank wins;
+/// (3) the larger crowding distance wins; (4) a fair coin (one draw)
+/// decides a complete tie. Draws happen only in case (4).
 pub fn binary_tournament(
     a: usize,
     b: usize,
-    evaluations: &[&Evaluation],
-    rank: &[usize],
-    crowding: &[f64],
+    contestants: &Contestants<'_>,
+    rule: TournamentRule,
     rng: &mut Rng,
 ) -> usize {
+    let Contestants {
+        evaluations,
+        rank,
+        crowding,
+    } = *contestants;
     if constraint_dominates(evaluations[a], evaluations[b]) {
         return a;
     }
     if constraint_dominates(evaluations[b], evaluations[a]) {
         return b;
     }
-    match rank[a].cmp(&rank[b]) {
-        Ordering::Less => return a,
-        Ordering::Greater => return b,
-        Ordering::Equal => {}
+    if rule == TournamentRule::RankThenCrowding {
+        match rank[a].cmp(&rank[b]) {
+            Ordering::Less => return a,
+            Ordering::Greater => return b,
+            Ordering::Equal => {}
+        }
     }
     if crowding[a] > crowding[b] {
         return a;
@@ -64,12 +100,11 @@ pub fn binary_tournament(
 /// member enters about two tournaments per generation).
 pub fn tournament_selection(
     n_parents: usize,
-    evaluations: &[&Evaluation],
-    rank: &[usize],
-    crowding: &[f64],
+    contestants: &Contestants<'_>,
+    rule: TournamentRule,
     rng: &mut Rng,
 ) -> Vec<usize> {
-    let n = evaluations.len();
+    let n = contestants.evaluations.len();
     let mut competitors = Vec::with_capacity(2 * n_parents + n);
     while competitors.len() < 2 * n_parents {
         competitors.extend(random_permutation(n, rng));
@@ -79,9 +114,8 @@ pub fn tournament_selection(
             binary_tournament(
                 competitors[2 * k],
                 competitors[2 * k + 1],
-                evaluations,
-                rank,
-                crowding,
+                contestants,
+                rule,
                 rng,
             )
         })
@@ -123,8 +157,34 @@ mod tests {
         let evals: Vec<&Evaluation> = pop.iter().collect();
         let rank = [2, 1, 0, 0, 0, 2, 1];
         let crowding = [1.0, 1.0, 0.5, 2.0, 2.0, 1.0, 9.0];
+        let contestants = Contestants {
+            evaluations: &evals,
+            rank: &rank,
+            crowding: &crowding,
+        };
         let mut rng = Rng::new(1);
-        let mut t = |a, b| binary_tournament(a, b, &evals, &rank, &crowding, &mut rng);
+        let mut by_crowding = |a, b| {
+            binary_tournament(
+                a,
+                b,
+                &contestants,
+                TournamentRule::DominanceThenCrowding,
+                &mut rng,
+            )
+        };
+        // pymoo's rule: no rank; the larger crowding distance wins.
+        assert_eq!(by_crowding(6, 2), 6);
+        assert_eq!(by_crowding(1, 2), 2); // Pareto dominance still first
+        let mut rng = Rng::new(1);
+        let mut t = |a, b| {
+            binary_tournament(
+                a,
+                b,
+                &contestants,
+                TournamentRule::RankThenCrowding,
+                &mut rng,
+            )
+        };
         assert_eq!(t(0, 1), 1); // feasible beats infeasible
         assert_eq!(t(0, 5), 5); // smaller violation wins
         assert_eq!(t(1, 2), 2); // Pareto dominance
@@ -145,7 +205,17 @@ mod tests {
         let rank: Vec<usize> = (0..10).collect();
         let crowding = vec![f64::INFINITY; 10];
         let mut rng = Rng::new(2);
-        let parents = tournament_selection(25, &evals, &rank, &crowding, &mut rng);
+        let contestants = Contestants {
+            evaluations: &evals,
+            rank: &rank,
+            crowding: &crowding,
+        };
+        let parents = tournament_selection(
+            25,
+            &contestants,
+            TournamentRule::RankThenCrowding,
+            &mut rng,
+        );
         assert_eq!(parents.len(), 25);
         // The worst member can never win a tournament.
         assert!(parents.iter().all(|&p| p != 9));
