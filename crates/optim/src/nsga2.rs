@@ -13,7 +13,7 @@ use super::individual::Individual;
 use super::mutation::{ChildMutation, PolynomialMutation};
 use super::operators::{make_offspring, Sampling, UniformSampling};
 use super::problem::{
-    check_evaluation, evaluate_population, validated_bounds, Evaluation, Problem,
+    check_evaluation, evaluate_individuals, validated_bounds, Evaluation, Problem,
 };
 use super::selection::{tournament_selection, Contestants};
 use super::state::{GenerationRecord, Nsga2State};
@@ -131,12 +131,7 @@ impl Algorithm for Nsga2 {
         let bounds = validated_bounds(problem)?;
         let mut rng = Rng::new(self.config.seed);
         let xs = UniformSampling.sample(&bounds, self.config.pop_size, &mut rng);
-        let evaluations = evaluate_population(problem, &xs)?;
-        let population: Vec<Individual> = xs
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let population = evaluate_individuals(problem, xs)?;
         let (rank, crowding) = rank_and_crowding(&evaluations_of(&population));
         Ok(Nsga2State {
             generation: 1,
@@ -162,12 +157,7 @@ impl Algorithm for Nsga2 {
         self.check_state(problem, &bounds, state)?;
         let mut rng = state.rng.clone();
         let offspring_x = self.offspring(state, &bounds, &mut rng);
-        let evaluations = evaluate_population(problem, &offspring_x)?;
-        let offspring: Vec<Individual> = offspring_x
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let offspring = evaluate_individuals(problem, offspring_x)?;
 
         let merged: Vec<&Individual> = state.population.iter().chain(&offspring).collect();
         let merged_evaluations: Vec<&Evaluation> = merged.iter().map(|i| &i.evaluation).collect();

@@ -14,7 +14,7 @@ use super::error::OptimError;
 use super::individual::Individual;
 use super::mutation::PolynomialMutation;
 use super::operators::{make_offspring, Sampling, UniformSampling};
-use super::problem::{evaluate_population, validated_bounds, Problem};
+use super::problem::{evaluate_individuals, validated_bounds, Problem};
 use super::selection::random_permutation;
 use super::sorting::non_dominated_fronts;
 use super::state::GenerationRecord;
@@ -202,12 +202,7 @@ impl Algorithm for Nsga3 {
         let refs = self.config.reference_directions(problem.n_obj())?;
         let mut rng = Rng::new(self.config.seed);
         let xs = UniformSampling.sample(&bounds, self.config.pop_size, &mut rng);
-        let evaluations = evaluate_population(problem, &xs)?;
-        let population: Vec<Individual> = xs
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let population = evaluate_individuals(problem, xs)?;
         let n_obj = problem.n_obj();
         let mut normalisation = Normalisation {
             ideal: vec![f64::INFINITY; n_obj],
@@ -272,12 +267,7 @@ impl Algorithm for Nsga3 {
             self.config.eliminate_duplicates,
             &mut rng,
         );
-        let evaluations = evaluate_population(problem, &offspring_x)?;
-        let offspring: Vec<Individual> = offspring_x
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let offspring = evaluate_individuals(problem, offspring_x)?;
         let merged: Vec<Individual> = state.population.iter().chain(&offspring).cloned().collect();
         let mut normalisation = state.normalisation.clone();
         let keep = reference_direction_survival(

@@ -129,6 +129,20 @@ pub fn validated_bounds<P: Problem + ?Sized>(problem: &P) -> Result<Vec<(f64, f6
     Ok(bounds)
 }
 
+/// Evaluates `xs` with [`evaluate_population`] and pairs each decision
+/// vector with its evaluation, in order.
+pub fn evaluate_individuals<P: Problem + ?Sized>(
+    problem: &P,
+    xs: Vec<Vec<f64>>,
+) -> Result<Vec<crate::Individual>, OptimError> {
+    let evaluations = evaluate_population(problem, &xs)?;
+    Ok(xs
+        .into_iter()
+        .zip(evaluations)
+        .map(|(x, evaluation)| crate::Individual { x, evaluation })
+        .collect())
+}
+
 /// Evaluates a batch through [`Problem::evaluate_batch`] and checks the
 /// answer: every input has `n_var()` entries (checked before the call), one
 /// evaluation per input comes back, each with `n_obj()` finite objectives, a

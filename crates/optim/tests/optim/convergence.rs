@@ -1,34 +1,37 @@
 //! Convergence of NSGA-II to analytic Pareto fronts.
 //!
 //! Budget: pop_size 100, default operators (SBX eta_c 15 / p_c 0.9,
-//! polynomial mutation eta_m 20 / p_m 1/n_var), seeds 1-5. IGD is measured
+//! polynomial mutation eta_m 20 / p_m 1/n_var on 90 % of the children,
+//! pymoo's tournament and random tie order), seeds 1-5. IGD is measured
 //! from `true_front(1000)` (990 Das–Dennis points for DTLZ2) to the
 //! feasible non-dominated set of the final population.
 //!
 //! Thresholds are 1.5 x the worst IGD observed over seeds 1-30 (release
-//! build, x86-64 Linux), so that a different platform's libm, which changes
-//! the trajectory like a change of seed would, still passes:
+//! build, x86-64 Linux; `igd_table --seeds 30 --gens 201`, resp. `--gens
+//! 101`), so that a different platform's libm, which changes the
+//! trajectory like a change of seed would, still passes:
 //!
 //! | problem | gens | IGD seeds 1..5                              | worst of 30 | threshold |
 //! |---------|------|---------------------------------------------|-------------|-----------|
-//! | zdt1    | 200  | 0.00526 0.00551 0.00537 0.00513 0.00516     | 0.00569     | 0.0085    |
-//! | zdt2    | 200  | 0.00541 0.00509 0.00545 0.00560 0.00575     | 0.00587     | 0.0088    |
-//! | zdt3    | 200  | 0.03494 0.00557 0.00544 0.00577 0.00533     | 0.03494     | 0.052     |
-//! | dtlz2   | 200  | 0.07135 0.07230 0.07082 0.07048 0.06974     | 0.07547     | 0.113     |
-//! | tnk     | 100  | 0.00793 0.00666 0.00699 0.00661 0.00675     | 0.00920     | 0.0138    |
-//! | bnh     | 100  | 0.57473 0.61973 0.60841 0.61232 0.60129     | 0.65110     | 0.98      |
+//! | zdt1    | 200  | 0.00529 0.00535 0.00494 0.00521 0.00510     | 0.00557     | 0.0084    |
+//! | zdt2    | 200  | 0.00517 0.00547 0.00518 0.00533 0.00566     | 0.00597     | 0.0090    |
+//! | zdt3    | 200  | 0.00549 0.00550 0.00531 0.00644 0.00556     | 0.00644     | 0.0097    |
+//! | dtlz2   | 200  | 0.07059 0.07252 0.06844 0.06792 0.07003     | 0.07694     | 0.115     |
+//! | tnk     | 100  | 0.00616 0.00764 0.00580 0.00551 0.00596     | 0.00764     | 0.0115    |
+//! | bnh     | 100  | 0.55209 0.63528 0.60980 0.61376 0.58712     | 0.67199     | 1.0       |
 //!
-//! ZDT3: in 3 of 30 runs (seeds 1, 13, 19) NSGA-II loses one of the five
-//! disconnected pieces of the front, which costs IGD ~0.035; the other 27
-//! runs reach at most 0.00598. So besides the per-seed bound (covering a
-//! lost piece) the median over the five seeds must stay below
-//! 1.5 x 0.00598 = 0.009, which a run missing pieces in most seeds fails.
-//! DTLZ2's IGD is limited mostly by NSGA-II's crowding-based spread in
-//! three objectives (and a few non-dominated members up to ~0.13 off the
-//! sphere near the front's edges, a known NSGA-II weakness). BNH's objectives span ~136 x 50 units, hence its larger IGD.
+//! ZDT3: a run that loses one of the five disconnected pieces of the front
+//! costs IGD ~0.035 (with Deb's rank-first tournament 3 of 30 seeds did);
+//! with the current defaults none of 30 does, so the per-seed bound
+//! catches a lost piece. DTLZ2's IGD is limited mostly by NSGA-II's
+//! crowding-based spread in three objectives (and a few non-dominated
+//! members up to ~0.13 off the sphere near the front's edges, a known
+//! NSGA-II weakness). BNH's objectives span ~136 x 50 units, hence its
+//! larger IGD.
 //! Constrained runs (TNK, BNH) also bound the generational distance (mean
 //! distance of the obtained points to the true front): observed worst of 30
-//! 0.00255 (TNK) and 0.135 (BNH), thresholds 0.0038 and 0.2.
+//! 0.00255 (TNK) and 0.135 (BNH) with Deb's rank-first tournament,
+//! thresholds 0.0038 and 0.2 (not re-derived for the current defaults).
 
 use std::ops::ControlFlow;
 
@@ -98,31 +101,24 @@ fn check(name: &str, n_gen: usize, threshold: f64) -> (Vec<Vec<f64>>, Vec<Outcom
     (front, outcomes)
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
 #[test]
 fn zdt1_converges() {
-    check("zdt1", 200, 0.0085);
+    check("zdt1", 200, 0.0084);
 }
 
 #[test]
 fn zdt2_converges() {
-    check("zdt2", 200, 0.0088);
+    check("zdt2", 200, 0.0090);
 }
 
 #[test]
 fn zdt3_converges_to_the_disconnected_front() {
-    let (_, outcomes) = check("zdt3", 200, 0.052);
-    let m = median(outcomes.iter().map(|o| o.final_igd).collect());
-    assert!(m <= 0.009, "zdt3: median IGD {m} above 0.009");
+    check("zdt3", 200, 0.0097);
 }
 
 #[test]
 fn dtlz2_converges() {
-    check("dtlz2", 200, 0.113);
+    check("dtlz2", 200, 0.115);
 }
 
 /// Constrained problems: the final first front is entirely feasible, large,
@@ -156,10 +152,10 @@ fn check_constrained(name: &str, n_gen: usize, igd_threshold: f64, gd_threshold:
 
 #[test]
 fn tnk_front_is_feasible_and_near_the_true_front() {
-    check_constrained("tnk", 100, 0.0138, 0.0038);
+    check_constrained("tnk", 100, 0.0115, 0.0038);
 }
 
 #[test]
 fn bnh_front_is_feasible_and_near_the_true_front() {
-    check_constrained("bnh", 100, 0.98, 0.2);
+    check_constrained("bnh", 100, 1.0, 0.2);
 }
