@@ -7,6 +7,8 @@ with `pip install pymoo==0.6.2`:
         --algorithm nsga2 --seeds 1 --gens 2 --fronts /tmp/fronts
     python tools/pymoo_igd.py /tmp/fronts nsga2 5 zdt1,bnh,tnk,osy [runs.csv]
 
+The seed argument is a count N (seeds 1..N) or a range A-B.
+
 Prints, per problem, the IGD of each seed against haulride's
 `true_front(1000)` (the file DIR/<name>.csv) and against pymoo's own
 `pareto_front()` where pymoo has one. With a fifth argument, every
@@ -24,7 +26,10 @@ from pymoo.optimize import minimize
 from pymoo.problems import get_problem
 from pymoo.util.ref_dirs import get_reference_directions
 
-fronts_dir, algorithm, n_seeds, problems = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4].split(",")
+fronts_dir, algorithm, problems = sys.argv[1], sys.argv[2], sys.argv[4].split(",")
+# seeds: a count N (1..N) or a range A-B
+first, _, last = sys.argv[3].partition("-")
+seeds = range(int(first), int(last) + 1) if last else range(1, int(first) + 1)
 runs = open(sys.argv[5], "w") if len(sys.argv) > 5 else None
 if runs:
     runs.write("algorithm,problem,seed,igd,front_size\n")
@@ -37,7 +42,7 @@ for name in problems:
         theirs = None
     values, values_pf = [], []
     t = time.time()
-    for seed in range(1, n_seeds + 1):
+    for seed in seeds:
         if algorithm == "nsga3":
             ref_dirs = get_reference_directions("das-dennis", problem.n_obj, n_partitions=12 if problem.n_obj == 3 else 99)
             alg = NSGA3(ref_dirs=ref_dirs, pop_size=100)

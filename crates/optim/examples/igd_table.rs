@@ -81,7 +81,11 @@ fn main() {
                 .expect("read reference front")
                 .lines()
                 .filter(|l| !l.trim().is_empty())
-                .map(|l| l.split(',').map(|v| v.trim().parse().expect("number")).collect())
+                .map(|l| {
+                    l.split(',')
+                        .map(|v| v.trim().parse().expect("number"))
+                        .collect()
+                })
                 .collect(),
         }
     };

@@ -210,12 +210,8 @@ mod tests {
             rank: &rank,
             crowding: &crowding,
         };
-        let parents = tournament_selection(
-            25,
-            &contestants,
-            TournamentRule::RankThenCrowding,
-            &mut rng,
-        );
+        let parents =
+            tournament_selection(25, &contestants, TournamentRule::RankThenCrowding, &mut rng);
         assert_eq!(parents.len(), 25);
         // The worst member can never win a tournament.
         assert!(parents.iter().all(|&p| p != 9));
