@@ -13,9 +13,9 @@ use super::individual::Individual;
 use super::mutation::{ChildMutation, PolynomialMutation};
 use super::operators::{make_offspring, Sampling, UniformSampling};
 use super::problem::{
-    check_evaluation, evaluate_population, validated_bounds, Evaluation, Problem,
+    check_evaluation, evaluate_individuals, validated_bounds, Evaluation, Problem,
 };
-use super::selection::tournament_selection;
+use super::selection::{tournament_selection, Contestants};
 use super::state::{GenerationRecord, Nsga2State};
 use super::survival::{rank_and_crowding, rank_and_crowding_survival};
 use crate::algorithm::{Algorithm, PopulationState};
@@ -52,12 +52,16 @@ impl Nsga2 {
             child_probability: self.config.p_mutate_child,
         };
         let evaluations = evaluations_of(&state.population);
+        let contestants = Contestants {
+            evaluations: &evaluations,
+            rank: &state.rank,
+            crowding: &state.crowding,
+        };
         let select = |missing: usize, rng: &mut Rng| {
             tournament_selection(
                 2 * missing.div_ceil(2),
-                &evaluations,
-                &state.rank,
-                &state.crowding,
+                &contestants,
+                self.config.tournament,
                 rng,
             )
         };
@@ -127,12 +131,7 @@ impl Algorithm for Nsga2 {
         let bounds = validated_bounds(problem)?;
         let mut rng = Rng::new(self.config.seed);
         let xs = UniformSampling.sample(&bounds, self.config.pop_size, &mut rng);
-        let evaluations = evaluate_population(problem, &xs)?;
-        let population: Vec<Individual> = xs
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let population = evaluate_individuals(problem, xs)?;
         let (rank, crowding) = rank_and_crowding(&evaluations_of(&population));
         Ok(Nsga2State {
             generation: 1,
@@ -158,16 +157,13 @@ impl Algorithm for Nsga2 {
         self.check_state(problem, &bounds, state)?;
         let mut rng = state.rng.clone();
         let offspring_x = self.offspring(state, &bounds, &mut rng);
-        let evaluations = evaluate_population(problem, &offspring_x)?;
-        let offspring: Vec<Individual> = offspring_x
-            .into_iter()
-            .zip(evaluations)
-            .map(|(x, evaluation)| Individual { x, evaluation })
-            .collect();
+        let offspring = evaluate_individuals(problem, offspring_x)?;
 
         let merged: Vec<&Individual> = state.population.iter().chain(&offspring).collect();
         let merged_evaluations: Vec<&Evaluation> = merged.iter().map(|i| &i.evaluation).collect();
-        let survivors = rank_and_crowding_survival(&merged_evaluations, self.config.pop_size);
+        let tie_break = self.config.random_ties.then_some(&mut rng);
+        let survivors =
+            rank_and_crowding_survival(&merged_evaluations, self.config.pop_size, tie_break);
         let population: Vec<Individual> = survivors
             .indices
             .iter()
