@@ -126,6 +126,7 @@ def evaluate_designs(
     cvar_alpha: float = 0.8,
     fast: bool = False,
     truck_toml: Optional[str] = None,
+    stroke_margin_mm: Optional[float] = None,
 ) -> Dict[str, Any]:
     """Evaluates designs in the paper's optimisation scenario.
 
@@ -139,10 +140,11 @@ def evaluate_designs(
         Road realisations (ISO 8608, the paper's level); every design runs
         on each. One seed gives exactly ``haulride evaluate --road-seed S``.
     aggregate : "mean", "cvar" or "worst"
-        How the objectives over several seeds are combined: the mean, the
-        conditional value at risk (mean of the worst ``ceil((1 - cvar_alpha)
-        * n)`` seeds) or the largest. The violation is always the worst over
-        the seeds, the strokes their envelope.
+        How the objectives over several seeds are combined, as ``haulride
+        optimize --aggregate``: the mean, the conditional value at risk at
+        ``cvar_alpha`` (the mean of the worst ``(1 - cvar_alpha) n`` seeds,
+        a fractional seed counting with its fraction) or the largest. The
+        violation is the worst over the seeds, the strokes their envelope.
     cabin_objective : "unweighted" or "weighted"
         Objective 1: the paper's RMS vertical acceleration at the cabin CG,
         or the ISO 2631-1 Wk-weighted a_w at the driver seat (m/s^2).
@@ -156,6 +158,11 @@ def evaluate_designs(
         ``haulride optimize`` (agrees to about 1e-12 relative).
     truck_toml : str, optional
         The truck file's text instead of ``truck``.
+    stroke_margin_mm : float, optional
+        Safety margin inside the stroke band at both ends (mm, 0-100), held
+        on every seed: a design is feasible only if every strut stays at
+        least this far from the band's ends. None (default): 0 for one
+        seed, 3 for several, as ``haulride optimize --road-seeds``.
 
     Returns
     -------
@@ -186,6 +193,7 @@ def evaluate_designs(
         truck_toml,
         _threads(threads),
         bool(fast),
+        None if stroke_margin_mm is None else float(stroke_margin_mm),
     )
 
 

@@ -22,6 +22,7 @@ def evaluate_designs(
     truck_toml: Optional[str],
     threads: Optional[int],
     fast: bool,
+    stroke_margin_mm: Optional[float] = None,
 ) -> Dict[str, Any]: ...
 def check_designs(x: npt.NDArray[np.float64], truck: Optional[str], truck_toml: Optional[str]) -> Optional[str]: ...
 def truck_design_space(

@@ -89,7 +89,7 @@ def evaluate_designs(
     Parameters
     ----------
     X, road_seeds, aggregate, cabin_objective, truck, and the keywords
-    ``cvar_alpha``, ``fast``, ``truck_toml`` :
+    ``cvar_alpha``, ``fast``, ``truck_toml``, ``stroke_margin_mm`` :
         As :func:`haulride.evaluate_designs`.
     client : distributed.Client
         The cluster to run on.

@@ -27,7 +27,7 @@ class SuspensionProblem(Problem):
 
     Parameters
     ----------
-    road_seeds, aggregate, cabin_objective, truck, threads, cvar_alpha :
+    road_seeds, aggregate, cabin_objective, truck, threads, cvar_alpha, stroke_margin_mm :
         As :func:`haulride.evaluate_designs`.
     fast : bool
         The batched SIMD path (default True: the optimiser's path of
@@ -55,6 +55,7 @@ class SuspensionProblem(Problem):
         fast: bool = True,
         client: Any = None,
         chunk_s: float = 5.0,
+        stroke_margin_mm: Optional[float] = None,
         **kwargs: Any,
     ) -> None:
         bounds, _ = haulride.design_space(truck)
@@ -65,6 +66,7 @@ class SuspensionProblem(Problem):
             truck=haulride._path(truck, "truck"),
             cvar_alpha=cvar_alpha,
             fast=fast,
+            stroke_margin_mm=stroke_margin_mm,
         )
         self.threads = threads
         self.client = client

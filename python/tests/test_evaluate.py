@@ -87,13 +87,25 @@ def test_several_seeds_aggregate_single_seed_runs():
     np.testing.assert_array_equal(mean["F"], (F[0] + F[1] + F[2]) / 3)
     worst = haulride.evaluate_designs(X, road_seeds=[1, 2, 3], aggregate="worst")
     np.testing.assert_array_equal(worst["F"], F.max(axis=0))
-    # CVaR at 0.5 of three seeds: the mean of the worst ceil(1.5) = 2.
+    # CVaR at 0.5 of three seeds, as `haulride optimize --aggregate
+    # cvar:0.5`: a tail of 1.5 seeds, the worst with weight 1, the next
+    # with weight 0.5.
     cvar = haulride.evaluate_designs(X, road_seeds=[1, 2, 3], aggregate="cvar", cvar_alpha=0.5)
-    top2 = np.sort(F, axis=0)[1:]
-    np.testing.assert_array_equal(cvar["F"], (top2[1] + top2[0]) / 2)
+    ordered = np.sort(F, axis=0)
+    np.testing.assert_allclose(cvar["F"], (ordered[2] + 0.5 * ordered[1]) / 1.5, rtol=1e-15)
     V = np.stack([o["violation"] for o in one])
-    np.testing.assert_array_equal(mean["violation"], V.max(axis=0))
+    # Without a margin the violation is the worst seed's; with the default
+    # 3 mm margin of several roads (as `haulride optimize --road-seeds`)
+    # it can only grow.
+    no_margin = haulride.evaluate_designs(X, road_seeds=(1, 2, 3), stroke_margin_mm=0.0)
+    np.testing.assert_array_equal(no_margin["violation"], V.max(axis=0))
+    assert np.all(mean["violation"] >= V.max(axis=0))
     S = np.stack([o["strokes"] for o in one])
+    # The margin applies per seed to the strokes: a design the margin makes
+    # infeasible comes within 3 mm of the band's ends on some seed.
+    tightened = (mean["violation"] > 0) & (V.max(axis=0) == 0)
+    for d in np.nonzero(tightened)[0]:
+        assert S[:, d, :2].max() > 250.0 - 3.0 or S[:, d, 2:].min() < 3.0
     np.testing.assert_array_equal(mean["strokes"][:, :2], S[:, :, :2].max(axis=0))
     np.testing.assert_array_equal(mean["strokes"][:, 2:], S[:, :, 2:].min(axis=0))
 

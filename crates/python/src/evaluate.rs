@@ -1,12 +1,15 @@
 //! Designs through the optimisation scenario, on one or more road seeds:
-//! the evaluators (cached per process, so the chunks a Dask worker runs
-//! one after the other share one road), the input checks, and the seed
-//! aggregation.
+//! the library's multi-scenario evaluator (cached per process, so the
+//! chunks a Dask worker runs one after the other share its roads) and the
+//! input checks.
 
 use haulride::error::{Error, Result};
 use haulride::input::design::DESIGN_KEYS;
 use haulride::input::truck::TruckSpec;
-use haulride::suspension::{CabinObjective, DesignOutcome, Evaluator, TuningScenario};
+use haulride::suspension::{
+    Aggregate, CabinObjective, DesignOutcome, RobustOutcome, RobustSpec, ScenarioEvaluator,
+    ScenarioSet, TuningScenario, DEFAULT_ROBUST_MARGIN_MM,
+};
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
@@ -44,96 +47,91 @@ impl TruckSource {
     }
 }
 
-/// How the objectives of one design over several road seeds are combined.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Aggregate {
-    /// The arithmetic mean over the seeds (in seed order).
-    Mean,
-    /// Conditional value at risk: the mean of the worst `ceil((1 - alpha) n)`
-    /// values (at least one) of the `n` seeds.
-    Cvar(f64),
-    /// The largest value over the seeds.
-    Worst,
-}
-
-impl Aggregate {
-    /// Parses `mean`, `cvar` (with `alpha` in [0, 1)) or `worst`.
-    pub fn parse(text: &str, alpha: f64) -> std::result::Result<Aggregate, String> {
-        match text.trim().to_ascii_lowercase().as_str() {
-            "mean" => Ok(Aggregate::Mean),
-            "worst" | "max" => Ok(Aggregate::Worst),
-            "cvar" => {
-                if alpha.is_finite() && (0.0..1.0).contains(&alpha) {
-                    Ok(Aggregate::Cvar(alpha))
-                } else {
-                    Err(format!("cvar_alpha = {alpha} must lie in [0, 1)"))
-                }
-            }
-            _ => Err(format!(
+/// The library's aggregation for Python's `aggregate` / `cvar_alpha`
+/// keywords: `"mean"`, `"cvar"` (at `alpha`, see [`Aggregate::Cvar`]) or
+/// `"worst"`.
+pub fn aggregate(text: &str, alpha: f64) -> std::result::Result<Aggregate, String> {
+    let a = match text.trim().to_ascii_lowercase().as_str() {
+        "mean" => Aggregate::Mean,
+        "worst" | "max" => Aggregate::Worst,
+        "cvar" => Aggregate::Cvar(alpha),
+        _ => {
+            return Err(format!(
                 "aggregate = {text:?} must be \"mean\", \"cvar\" or \"worst\""
-            )),
+            ))
         }
-    }
-
-    /// Combines one value per seed (in seed order).
-    pub fn combine(self, values: &[f64]) -> f64 {
-        let n = values.len();
-        match self {
-            Aggregate::Mean => values.iter().sum::<f64>() / n as f64,
-            Aggregate::Worst => values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            Aggregate::Cvar(alpha) => {
-                let mut sorted = values.to_vec();
-                sorted.sort_by(|a, b| b.total_cmp(a));
-                let k = (((1.0 - alpha) * n as f64).ceil() as usize).clamp(1, n);
-                sorted[..k].iter().sum::<f64>() / k as f64
-            }
-        }
-    }
+    };
+    a.validate()
+        .map_err(|_| format!("cvar_alpha = {alpha} must lie in [0, 1)"))?;
+    Ok(a)
 }
 
-/// Key of the evaluator cache: truck text, road seed, weighted cabin
-/// objective.
-type EvaluatorKey = (String, u64, bool);
+/// The stroke margin (mm) of a seed set: the given one, or the CLI's
+/// default (`haulride optimize --road-seeds`): 0 for one road,
+/// [`DEFAULT_ROBUST_MARGIN_MM`] for several.
+pub fn stroke_margin_mm(given: Option<f64>, n_seeds: usize) -> f64 {
+    given.unwrap_or(if n_seeds > 1 {
+        DEFAULT_ROBUST_MARGIN_MM
+    } else {
+        0.0
+    })
+}
+
+/// What an evaluation runs: the road seeds (the paper's scenario on each),
+/// the cabin objective, the aggregation and the stroke margin.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeedSet {
+    /// Road seeds, in order.
+    pub seeds: Vec<u64>,
+    /// Objective 1.
+    pub cabin: CabinObjective,
+    /// How the objectives over the seeds are combined.
+    pub aggregate: Aggregate,
+    /// Safety margin inside the stroke band (mm), held on every seed.
+    pub stroke_margin_mm: f64,
+}
+
+/// Key of the evaluator cache: truck text and the seed set (as text: the
+/// aggregation and margin are floats).
+type EvaluatorKey = (String, String);
 
 /// Evaluators built so far in this process (a Dask worker runs many chunks
 /// of one study: each seed's road is generated once).
-fn cache() -> &'static Mutex<HashMap<EvaluatorKey, Arc<Evaluator>>> {
-    static CACHE: OnceLock<Mutex<HashMap<EvaluatorKey, Arc<Evaluator>>>> = OnceLock::new();
+fn cache() -> &'static Mutex<HashMap<EvaluatorKey, Arc<ScenarioEvaluator>>> {
+    static CACHE: OnceLock<Mutex<HashMap<EvaluatorKey, Arc<ScenarioEvaluator>>>> = OnceLock::new();
     CACHE.get_or_init(Default::default)
 }
 
 /// Most evaluators kept: the cache is emptied when it would hold more.
-const CACHE_LIMIT: usize = 64;
+const CACHE_LIMIT: usize = 16;
 
-/// The evaluator of every seed, as `haulride evaluate --road-seed S
-/// --cabin-objective C` builds it (the paper's scenario otherwise).
-pub fn evaluators(
-    truck: &TruckSource,
-    seeds: &[u64],
-    cabin: CabinObjective,
-) -> Result<Vec<Arc<Evaluator>>> {
+/// The library's multi-scenario evaluator for `set`, as `haulride optimize
+/// --road-seeds ... --aggregate ... --stroke-margin-mm ...` builds it (no
+/// racing: every design runs every seed).
+pub fn scenario_evaluator(truck: &TruckSource, set: &SeedSet) -> Result<Arc<ScenarioEvaluator>> {
     let (spec, text) = truck.load()?;
-    seeds
-        .iter()
-        .map(|&seed| {
-            let key = (text.clone(), seed, cabin == CabinObjective::Weighted);
-            if let Some(ev) = cache().lock().expect("cache").get(&key) {
-                return Ok(ev.clone());
-            }
-            let scenario = TuningScenario {
-                road_seed: seed,
-                cabin_objective: cabin,
-                ..TuningScenario::default()
-            };
-            let ev = Arc::new(Evaluator::new(&spec, &scenario)?);
-            let mut c = cache().lock().expect("cache");
-            if c.len() >= CACHE_LIMIT {
-                c.clear();
-            }
-            c.insert(key, ev.clone());
-            Ok(ev)
-        })
-        .collect()
+    let key = (text, format!("{set:?}"));
+    if let Some(ev) = cache().lock().expect("cache").get(&key) {
+        return Ok(ev.clone());
+    }
+    let base = TuningScenario {
+        road_seed: set.seeds[0],
+        cabin_objective: set.cabin,
+        ..TuningScenario::default()
+    };
+    let robust = RobustSpec {
+        set: ScenarioSet::from_tuning(&base, set.seeds.clone()),
+        aggregate: set.aggregate,
+        stroke_margin_mm: set.stroke_margin_mm,
+        racing: false,
+    };
+    let ev = Arc::new(ScenarioEvaluator::new(&spec, &robust)?);
+    let mut c = cache().lock().expect("cache");
+    if c.len() >= CACHE_LIMIT {
+        c.clear();
+    }
+    c.insert(key, ev.clone());
+    Ok(ev)
 }
 
 /// Why a design matrix cannot be evaluated: a non-finite value or a value
@@ -157,72 +155,42 @@ pub fn check_designs(xs: &[[f64; 8]], bounds: &[(f64, f64)]) -> std::result::Res
     Ok(())
 }
 
-/// Evaluates every design on every seed's evaluator and combines the seeds.
+/// Evaluates every design on every seed of `ev` and combines the seeds
+/// ([`ScenarioEvaluator`]).
 ///
-/// `fast = false` runs the scalar reference path ([`Evaluator::evaluate`],
-/// as `haulride evaluate`), `fast = true` the batched SIMD path
-/// ([`Evaluator::evaluate_batch`], as `haulride optimize`). One seed gives
-/// the evaluator's outcome unchanged; several give, per design, the
-/// objectives combined by `aggregate`, the worst violation (a design is
-/// feasible only if it keeps the stroke band on every road) and the stroke
-/// envelope (NaN if any seed failed), with the first failing seed's text.
+/// `fast = false` runs the scalar reference path
+/// ([`ScenarioEvaluator::evaluate_exact`], per seed exactly `haulride
+/// evaluate --road-seed S`), `fast = true` the batched SIMD path
+/// ([`ScenarioEvaluator::evaluate_batch`], as `haulride optimize`). Per
+/// design: the objectives combined by the set's aggregation, the worst
+/// violation over the seeds with the margin (a design is feasible only if
+/// it keeps the band, less the margin, on every road), the stroke envelope
+/// (NaN if any seed failed) and the first failure.
 ///
 /// The result is in the order of `xs` and independent of the thread count.
-///
-// integration: replace by the library's multi-scenario evaluator (the
-// scenario set of `haulride::suspension`) once it lands; this function is
-// the only place the bindings combine seeds.
-pub fn evaluate_over_seeds(
-    evaluators: &[Arc<Evaluator>],
-    seeds: &[u64],
-    xs: &[[f64; 8]],
-    aggregate: Aggregate,
-    fast: bool,
-) -> Vec<DesignOutcome> {
-    let per_seed: Vec<Vec<DesignOutcome>> = evaluators
-        .iter()
-        .map(|ev| {
-            if fast {
-                ev.evaluate_batch(xs)
-            } else {
-                xs.par_iter().map(|x| ev.evaluate(x)).collect()
-            }
-        })
-        .collect();
-    if per_seed.len() == 1 {
-        return per_seed.into_iter().next().unwrap_or_default();
-    }
-    (0..xs.len())
-        .map(|d| {
-            let outs: Vec<&DesignOutcome> = per_seed.iter().map(|s| &s[d]).collect();
-            let objectives = std::array::from_fn(|j| {
-                let v: Vec<f64> = outs.iter().map(|o| o.objectives[j]).collect();
-                aggregate.combine(&v)
-            });
-            let violation = outs.iter().map(|o| o.violation).fold(0.0, f64::max);
-            let any_nan = |j: usize| outs.iter().any(|o| o.strokes_mm[j].is_nan());
-            let strokes_mm = std::array::from_fn(|j| {
-                if any_nan(j) {
-                    f64::NAN
-                } else if j < 2 {
-                    outs.iter()
-                        .map(|o| o.strokes_mm[j])
-                        .fold(f64::NEG_INFINITY, f64::max)
+pub fn evaluate_designs(ev: &ScenarioEvaluator, xs: &[[f64; 8]], fast: bool) -> Vec<DesignOutcome> {
+    let outcomes: Vec<RobustOutcome> = if fast {
+        ev.evaluate_batch(xs)
+    } else {
+        xs.par_iter().map(|x| ev.evaluate_exact(x)).collect()
+    };
+    let seeds: Vec<u64> = ev.labels().iter().map(|l| l.seed).collect();
+    outcomes
+        .into_iter()
+        .map(|o| {
+            let failure = o.scenarios.iter().zip(&seeds).find_map(|(s, seed)| {
+                let f = s.as_ref()?.failure.as_ref()?;
+                Some(if seeds.len() > 1 {
+                    format!("road seed {seed}: {f}")
                 } else {
-                    outs.iter()
-                        .map(|o| o.strokes_mm[j])
-                        .fold(f64::INFINITY, f64::min)
-                }
+                    f.clone()
+                })
             });
-            let failure = outs
-                .iter()
-                .zip(seeds)
-                .find_map(|(o, s)| o.failure.as_ref().map(|f| format!("road seed {s}: {f}")));
             DesignOutcome {
-                x: xs[d],
-                objectives,
-                violation,
-                strokes_mm,
+                x: o.x,
+                objectives: o.objectives,
+                violation: o.violation,
+                strokes_mm: o.strokes_mm,
                 failure,
             }
         })

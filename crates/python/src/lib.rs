@@ -11,8 +11,8 @@ mod optimize;
 mod options;
 mod simulate;
 
-use evaluate::{evaluate_over_seeds, evaluators, pool, with_threads};
-use evaluate::{Aggregate, TruckSource};
+use evaluate::TruckSource;
+use evaluate::{aggregate, pool, scenario_evaluator, with_threads, SeedSet};
 use haulride::input::design::DESIGN_KEYS;
 use haulride::suspension::{CabinObjective, DesignOutcome, OBJECTIVE_NAMES, STROKE_NAMES};
 use numpy::ndarray::Array2;
@@ -107,31 +107,42 @@ pub(crate) fn check_seeds(seeds: &[u64]) -> PyResult<()> {
 
 /// See `haulride.evaluate_designs`.
 #[pyfunction]
-#[pyo3(signature = (x, road_seeds, aggregate, cvar_alpha, cabin_objective, truck, truck_toml, threads, fast))]
+#[pyo3(signature = (x, road_seeds, aggregate_name, cvar_alpha, cabin_objective, truck, truck_toml, threads, fast, stroke_margin_mm=None))]
 #[allow(clippy::too_many_arguments)]
 fn evaluate_designs<'py>(
     py: Python<'py>,
     x: PyReadonlyArray2<'py, f64>,
     road_seeds: Vec<u64>,
-    aggregate: &str,
+    aggregate_name: &str,
     cvar_alpha: f64,
     cabin_objective: &str,
     truck: Option<String>,
     truck_toml: Option<String>,
     threads: Option<usize>,
     fast: bool,
+    stroke_margin_mm: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let xs = design_rows(&x)?;
     check_seeds(&road_seeds)?;
-    let agg = Aggregate::parse(aggregate, cvar_alpha).map_err(value_err)?;
-    let cabin = cabin(cabin_objective)?;
+    let set = SeedSet {
+        aggregate: aggregate(aggregate_name, cvar_alpha).map_err(value_err)?,
+        cabin: cabin(cabin_objective)?,
+        stroke_margin_mm: evaluate::stroke_margin_mm(stroke_margin_mm, road_seeds.len()),
+        seeds: road_seeds,
+    };
+    if !(set.stroke_margin_mm.is_finite() && (0.0..=100.0).contains(&set.stroke_margin_mm)) {
+        return Err(value_err(format!(
+            "stroke_margin_mm = {} must be from 0 to 100 mm",
+            set.stroke_margin_mm
+        )));
+    }
     let source = truck_source(truck, truck_toml)?;
     let pool = pool(threads).map_err(value_err)?;
     let outs = py.allow_threads(|| -> PyResult<Vec<DesignOutcome>> {
         with_threads(&pool, || {
-            let evs = evaluators(&source, &road_seeds, cabin).map_err(py_err)?;
-            evaluate::check_designs(&xs, &evs[0].bounds()).map_err(value_err)?;
-            Ok(evaluate_over_seeds(&evs, &road_seeds, &xs, agg, fast))
+            let ev = scenario_evaluator(&source, &set).map_err(py_err)?;
+            evaluate::check_designs(&xs, &ev.bounds()).map_err(value_err)?;
+            Ok(evaluate::evaluate_designs(&ev, &xs, fast))
         })
     })?;
     outcomes_dict(py, &outs)

@@ -3,7 +3,10 @@
 //! evaluations are handed to a Python callable, e.g. one that sends them
 //! to a Dask cluster.
 
-use crate::evaluate::{evaluate_over_seeds, evaluators, Aggregate, TruckSource};
+use crate::evaluate::{
+    aggregate as parse_aggregate, evaluate_designs, scenario_evaluator, stroke_margin_mm, SeedSet,
+    TruckSource,
+};
 use crate::{cabin, check_seeds, py_err, value_err};
 use haulride::input::design::Design;
 use haulride::suspension::{
@@ -102,12 +105,14 @@ impl Problem for PythonProblem {
     }
 }
 
-/// What a campaign evaluates: truck, seeds, aggregate, cabin objective.
+/// What a campaign evaluates: truck, seeds, aggregate, cabin objective,
+/// stroke margin.
 struct Study {
     study: SuspensionStudy,
     truck: TruckSource,
     seeds: Vec<u64>,
     aggregate: (String, f64),
+    margin_mm: f64,
 }
 
 impl Study {
@@ -119,9 +124,10 @@ impl Study {
         seeds: Vec<u64>,
         aggregate: (String, f64),
         cabin_objective: &str,
+        margin_mm: f64,
     ) -> PyResult<Study> {
         check_seeds(&seeds)?;
-        let agg = Aggregate::parse(&aggregate.0, aggregate.1).map_err(value_err)?;
+        let agg = parse_aggregate(&aggregate.0, aggregate.1).map_err(value_err)?;
         let cabin = cabin(cabin_objective)?;
         let (spec, _) = truck.load().map_err(py_err)?;
         let scenario = TuningScenario {
@@ -131,30 +137,40 @@ impl Study {
         };
         let mut study = SuspensionStudy::new(&spec, &scenario).map_err(py_err)?;
         if seeds.len() > 1 {
-            let evs = evaluators(&truck, &seeds, cabin).map_err(py_err)?;
+            let set = SeedSet {
+                seeds: seeds.clone(),
+                cabin,
+                aggregate: agg,
+                stroke_margin_mm: margin_mm,
+            };
+            let ev = scenario_evaluator(&truck, &set).map_err(py_err)?;
             let r = Design::of_truck(&spec);
             // The scalar reference path, as `SuspensionStudy::new` for R.
-            study.reference = evaluate_over_seeds(&evs, &seeds, &[r], agg, false).remove(0);
+            study.reference = evaluate_designs(&ev, &[r], false).remove(0);
         }
         Ok(Study {
             study,
             truck,
             seeds,
             aggregate,
+            margin_mm,
         })
     }
 
     /// Rebuilds the study of a checkpoint.
     fn from_checkpoint(cp: &Checkpoint) -> PyResult<Study> {
-        let (ctx_value, seeds, aggregate) = match cp.problem.as_str() {
-            SUSPENSION_PROBLEM => (cp.context.clone(), None, ("mean".to_string(), 0.8)),
+        let (ctx_value, seeds, aggregate, margin_mm) = match cp.problem.as_str() {
+            SUSPENSION_PROBLEM => (cp.context.clone(), None, ("mean".to_string(), 0.8), 0.0),
             MULTI_SEED_PROBLEM => {
                 let c = &cp.context;
                 let seeds: Vec<u64> = serde_json::from_value(c["road_seeds"].clone())
                     .map_err(|e| value_err(format!("checkpoint road_seeds: {e}")))?;
                 let agg = c["aggregate"].as_str().unwrap_or("mean").to_string();
                 let alpha = c["cvar_alpha"].as_f64().unwrap_or(0.8);
-                (c["study"].clone(), Some(seeds), (agg, alpha))
+                // Checkpoints written before the margin was stored ran
+                // without one.
+                let margin = c["stroke_margin_mm"].as_f64().unwrap_or(0.0);
+                (c["study"].clone(), Some(seeds), (agg, alpha), margin)
             }
             other => {
                 return Err(value_err(format!(
@@ -170,7 +186,7 @@ impl Study {
             haulride::suspension::CabinObjective::Weighted => "weighted",
         };
         let truck = TruckSource::Text(ctx.truck_toml, "checkpoint truck".into());
-        Study::new(truck, seeds, aggregate, cabin)
+        Study::new(truck, seeds, aggregate, cabin, margin_mm)
     }
 
     /// The campaign's problem name and checkpoint context: the CLI's own
@@ -186,6 +202,7 @@ impl Study {
                     "road_seeds": self.seeds,
                     "aggregate": self.aggregate.0,
                     "cvar_alpha": self.aggregate.1,
+                    "stroke_margin_mm": self.margin_mm,
                 }),
             )
         }
@@ -202,6 +219,7 @@ impl Study {
         d.set_item("road_seeds", self.seeds.clone())?;
         d.set_item("aggregate", &self.aggregate.0)?;
         d.set_item("cvar_alpha", self.aggregate.1)?;
+        d.set_item("stroke_margin_mm", self.margin_mm)?;
         let cabin = match self.study.problem.evaluator.scenario.cabin_objective {
             haulride::suspension::CabinObjective::Unweighted => "unweighted",
             haulride::suspension::CabinObjective::Weighted => "weighted",
@@ -290,7 +308,14 @@ pub fn optimize<'py>(
                 Some(p) => TruckSource::File(p),
                 None => TruckSource::Preset,
             };
-            let study = Study::new(truck, road_seeds, (aggregate, cvar_alpha), cabin_objective)?;
+            let margin = stroke_margin_mm(None, road_seeds.len());
+            let study = Study::new(
+                truck,
+                road_seeds,
+                (aggregate, cvar_alpha),
+                cabin_objective,
+                margin,
+            )?;
             let settings =
                 CampaignSettings::new(pop, gens, seed).map_err(|e| value_err(e.to_string()))?;
             let dir = out.unwrap_or_else(|| PathBuf::from("out/optimize"));
