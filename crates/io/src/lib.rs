@@ -14,8 +14,10 @@
 //! path it concerns.
 #![warn(missing_docs)]
 
+mod digest;
 mod folder;
 
+pub use digest::{digest_text, fnv1a64, Fnv1a64};
 pub use folder::{remove_stale_temporaries, Claim, FolderError, OutputLock, LOCK_FILE};
 
 use std::fs::{self, File, OpenOptions};

@@ -43,15 +43,17 @@ impl CampaignFiles {
     /// archived: a fresh file with its header for a new campaign; for a
     /// resumed one the header and the first `archive_rows` rows (rows
     /// appended after the last checkpoint are dropped, they will be
-    /// evaluated again identically).
-    pub fn prepare_archive<P: Problem + ?Sized>(&self, c: &Campaign<'_, P>) -> Result<()> {
+    /// evaluated again identically), which must match the digest the
+    /// checkpoint recorded (else the files belong to different runs).
+    pub fn prepare_archive<P: Problem + ?Sized>(&self, c: &mut Campaign<'_, P>) -> Result<()> {
         let path = self.evaluations_path();
         std::fs::create_dir_all(&self.dir).map_err(|e| FileError::new(&self.dir, e))?;
         if c.archive_rows == 0 {
-            return Ok(haulride_io::write_atomic(
-                &path,
-                evaluations_header(&self.columns).as_bytes(),
-            )?);
+            let header = evaluations_header(&self.columns);
+            haulride_io::write_atomic(&path, header.as_bytes())?;
+            c.archive_digest = haulride_io::Fnv1a64::new();
+            c.archive_digest.update(header.as_bytes());
+            return Ok(());
         }
         let text = std::fs::read_to_string(&path).map_err(|e| FileError::new(&path, e))?;
         let keep = 1 + c.archive_rows;
@@ -76,6 +78,23 @@ impl CampaignFiles {
                 ),
             });
         }
+        let mut digest = haulride_io::Fnv1a64::new();
+        digest.update(&text.as_bytes()[..end]);
+        if let Some(expected) = c.take_resumed_archive_digest() {
+            if digest.text() != expected {
+                return Err(RunError::Checkpoint {
+                    file: path.display().to_string(),
+                    message: format!(
+                        "its first {} evaluations do not match the digest in checkpoint.json ({}, recorded {expected}): \
+                         the archive was edited or belongs to another run, so the run is not resumed; \
+                         start it again with --force",
+                        c.archive_rows,
+                        digest.text()
+                    ),
+                });
+            }
+        }
+        c.archive_digest = digest;
         if end < text.len() {
             haulride_io::write_atomic(&path, &text.as_bytes()[..end])?;
         }
@@ -96,13 +115,14 @@ impl CampaignFiles {
             file.write_all(rows.as_bytes())
                 .and_then(|()| file.sync_data())
                 .map_err(|e| FileError::new(&path, e))?;
+            c.archive_digest.update(rows.as_bytes());
             c.archive_rows += c.pending.len();
             c.pending.clear();
         }
         let front = c.front();
         write_pareto_csv(&self.dir.join("pareto.csv"), &front, &self.columns)?;
         write_history_csv(&self.dir.join("history.csv"), &c.history)?;
-        c.checkpoint(&self.problem, self.context.clone())
+        c.checkpoint(&self.problem, self.context.clone())?
             .write(&self.dir.join("checkpoint.json"))
     }
 }
