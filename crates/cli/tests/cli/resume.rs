@@ -1,0 +1,274 @@
+//! Resuming from a checkpoint under misuse (issue 14): edited or corrupted
+//! checkpoints, files of two runs mixed in one folder, options that
+//! contradict the checkpoint, inconsistent states. Each is refused with
+//! exit 2 and a message saying what is wrong; nothing panics.
+
+use crate::common::{fresh_dir, haulride, read};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+
+fn no_panic(err: &str) {
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+/// A zdt1 run (population 10, 6 generations, seed 3) stopped after
+/// generation 3 in a fresh folder.
+fn stopped_run(name: &str) -> PathBuf {
+    let dir = fresh_dir(&format!("resume-{name}"));
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "10",
+        "--gens",
+        "6",
+        "--seed",
+        "3",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+        "--stop-after-gen",
+        "3",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    dir
+}
+
+fn checkpoint(dir: &Path) -> Value {
+    serde_json::from_str(&read(&dir.join("checkpoint.json"))).unwrap()
+}
+
+fn write_checkpoint(dir: &Path, cp: &Value) {
+    std::fs::write(dir.join("checkpoint.json"), cp.to_string()).unwrap();
+}
+
+fn resume(dir: &Path, extra: &[&str]) -> (i32, String) {
+    let mut args = vec!["optimize", "--resume", dir.to_str().unwrap(), "--quiet"];
+    args.extend_from_slice(extra);
+    let (code, _, err) = haulride(&args);
+    no_panic(&err);
+    (code, err)
+}
+
+#[test]
+fn an_untouched_checkpoint_rewritten_by_a_json_tool_still_resumes() {
+    // Parsing and writing the file again (what an editor or jq does) keeps
+    // the digests valid: they are over canonical bytes.
+    let dir = stopped_run("untouched");
+    let cp = checkpoint(&dir);
+    assert_eq!(cp["format"], 3);
+    for d in ["inputs", "state", "archive"] {
+        assert!(
+            cp["digests"][d].as_str().unwrap().starts_with("fnv1a64:"),
+            "{d}"
+        );
+    }
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn an_edited_or_corrupted_checkpoint_is_refused() {
+    let dir = stopped_run("edited");
+    let original = checkpoint(&dir);
+    // A fake objective (it would become key point O).
+    let mut cp = original.clone();
+    cp["state"]["nsga2"]["population"][0]["evaluation"]["objectives"][0] = Value::from(1e-9);
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("checkpoint.json")
+            && err.contains("optimiser state")
+            && err.contains("does not match its digest"),
+        "{err}"
+    );
+    // A zeroed random stream (it would collapse the population).
+    let mut cp = original.clone();
+    cp["state"]["nsga2"]["rng"]["s"] = serde_json::json!([0, 0, 0, 0]);
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("does not match its digest"), "{err}");
+    // Changed inputs: the budget.
+    let mut cp = original.clone();
+    cp["settings"]["gens"] = Value::from(60);
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("inputs") && err.contains("do not match their digest"),
+        "{err}"
+    );
+    // A checkpoint of the earlier format (no digests) is refused, saying why.
+    let mut cp = original.clone();
+    cp["format"] = Value::from(2);
+    cp.as_object_mut().unwrap().remove("digests");
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("format 2") && err.contains("digests") && err.contains("--force"),
+        "{err}"
+    );
+    // Truncated and garbage files.
+    let text = serde_json::to_string(&original).unwrap();
+    std::fs::write(dir.join("checkpoint.json"), &text[..text.len() / 2]).unwrap();
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("not a haulride checkpoint"), "{err}");
+    // The original still resumes.
+    write_checkpoint(&dir, &original);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn a_changed_truck_in_a_suspension_checkpoint_is_refused() {
+    let dir = fresh_dir("resume-truck");
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--pop",
+        "8",
+        "--gens",
+        "3",
+        "--quiet",
+        "--out",
+        dir.to_str().unwrap(),
+        "--stop-after-gen",
+        "2",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    let mut cp = checkpoint(&dir);
+    let toml = cp["context"]["truck_toml"].as_str().unwrap().to_string();
+    assert!(toml.contains("m_p_kg = 64000.0"), "{toml}");
+    cp["context"]["truck_toml"] = Value::from(toml.replace("m_p_kg = 64000.0", "m_p_kg = 32000.0"));
+    write_checkpoint(&dir, &cp);
+    let (code, err) = resume(&dir, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("truck") && err.contains("do not match their digest"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn an_archive_of_another_run_beside_the_checkpoint_is_refused() {
+    // A run killed in a reused folder left the CSVs of a new run beside the
+    // checkpoint of an old one.
+    let old = stopped_run("archive-old");
+    let new = fresh_dir("resume-archive-new");
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--problem",
+        "zdt1",
+        "--pop",
+        "10",
+        "--gens",
+        "6",
+        "--seed",
+        "4",
+        "--quiet",
+        "--out",
+        new.to_str().unwrap(),
+        "--stop-after-gen",
+        "3",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    std::fs::copy(new.join("evaluations.csv"), old.join("evaluations.csv")).unwrap();
+    let (code, err) = resume(&old, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("evaluations.csv") && err.contains("another run"),
+        "{err}"
+    );
+    // One edited number in the archive is caught the same way.
+    let _ = std::fs::remove_dir_all(&old);
+    let old = stopped_run("archive-old");
+    let text = read(&old.join("evaluations.csv"));
+    let second = text.lines().nth(1).unwrap().to_string();
+    let edited = second.replacen("1,", "1,9", 1);
+    std::fs::write(
+        old.join("evaluations.csv"),
+        text.replacen(&second, &edited, 1),
+    )
+    .unwrap();
+    let (code, err) = resume(&old, &[]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("evaluations.csv"), "{err}");
+    let _ = std::fs::remove_dir_all(old);
+    let _ = std::fs::remove_dir_all(new);
+}
+
+/// Reads the checkpoint of `dir`, changes it with `edit`, recomputes its
+/// digests (so only the consistency checks can catch the change) and
+/// writes it back.
+fn sealed_edit(dir: &Path, edit: impl FnOnce(&mut haulride_optim::runner::Checkpoint)) {
+    use haulride_optim::runner::Checkpoint;
+    let path = dir.join("checkpoint.json");
+    let mut cp = Checkpoint::read(&path).unwrap();
+    edit(&mut cp);
+    cp.seal().unwrap();
+    cp.write(&path).unwrap();
+}
+
+#[test]
+fn inconsistent_checkpoints_are_clear_errors_not_panics() {
+    use haulride_optim::AnyState;
+    let dir = stopped_run("inconsistent");
+    let original = read(&dir.join("checkpoint.json"));
+    let restore = || std::fs::write(dir.join("checkpoint.json"), &original).unwrap();
+    let cases: Vec<(
+        &str,
+        Box<dyn FnOnce(&mut haulride_optim::runner::Checkpoint)>,
+    )> = vec![
+        // The issue's case: an empty history panicked in the driver.
+        ("history is empty", Box::new(|cp| cp.history.clear())),
+        (
+            "history has 2 rows",
+            Box::new(|cp| {
+                cp.history.pop();
+            }),
+        ),
+        (
+            "population holds 9 designs",
+            Box::new(|cp| {
+                let AnyState::Nsga2(s) = &mut cp.state else {
+                    unreachable!()
+                };
+                s.population.pop();
+                s.rank.pop();
+                s.crowding.pop();
+            }),
+        ),
+        ("archived rows", Box::new(|cp| cp.archive_rows += 5)),
+        (
+            "algorithm settings (population 12",
+            Box::new(|cp| {
+                cp.settings.algorithm =
+                    haulride_optim::AlgorithmConfig::by_name("nsga2", 12, 3).unwrap();
+            }),
+        ),
+        (
+            "has 30 variables and 2 objectives, but the problem `dtlz2` has",
+            Box::new(|cp| {
+                // A problem with other variables and objectives: zdt1's
+                // members cannot be dtlz2's.
+                cp.problem = "dtlz2".into();
+            }),
+        ),
+    ];
+    for (expected, edit) in cases {
+        restore();
+        sealed_edit(&dir, edit);
+        let (code, err) = resume(&dir, &[]);
+        assert_eq!(code, 2, "{expected}: {err}");
+        assert!(err.contains(expected), "{expected}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
