@@ -35,6 +35,7 @@ mod options;
 mod params;
 mod progress;
 mod report;
+mod resume;
 mod road;
 mod scenarios;
 mod simulate;

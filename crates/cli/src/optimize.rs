@@ -7,8 +7,8 @@ use crate::error::{CliError, Result};
 use crate::options::CabinChoice;
 use crate::scenarios::ScenarioArgs;
 use haulride::suspension::{
-    suspension_columns, CabinObjective, SuspensionStudy, TuningScenario, FAILED_OBJECTIVE,
-    SUSPENSION_PROBLEM,
+    suspension_columns, CabinObjective, StudyContext, SuspensionStudy, TuningScenario,
+    FAILED_OBJECTIVE, SUSPENSION_PROBLEM,
 };
 use haulride_optim::runner::{
     drive, Campaign, CampaignFiles, CampaignSettings, Checkpoint, Columns, Ending, Flow,
@@ -29,8 +29,9 @@ pub(super) const SUSPENSION_GENERATIONS: usize = 30;
 pub struct Args {
     /// What to optimise: `suspension` (the paper's study) or a test problem
     /// (zdt1, zdt2, zdt3, zdt4, zdt6, dtlz1, dtlz2, bnh, tnk, osy).
-    #[arg(long, default_value = SUSPENSION_PROBLEM)]
-    problem: String,
+    /// (default suspension).
+    #[arg(long)]
+    problem: Option<String>,
     #[command(flatten)]
     truck: TruckArgs,
     /// Population size (default 400 for the suspension, 100 for test problems).
@@ -40,29 +41,31 @@ pub struct Args {
     /// for the suspension, 250 for test problems).
     #[arg(long)]
     gens: Option<usize>,
-    /// Seed of the optimiser.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    /// Seed of the optimiser (default 1).
+    #[arg(long)]
+    seed: Option<u64>,
     /// Optimiser: `nsga2` (the paper's) or `nsga3` (reference directions,
-    /// for three objectives).
-    #[arg(long, default_value = "nsga2")]
-    algorithm: String,
-    /// Seed of the road realisation shared by every design.
-    #[arg(long, default_value_t = 1)]
-    road_seed: u64,
+    /// for three objectives; default nsga2).
+    #[arg(long)]
+    algorithm: Option<String>,
+    /// Seed of the road realisation shared by every design (default 1).
+    #[arg(long)]
+    road_seed: Option<u64>,
     /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
-    /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
-    #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
-    cabin_objective: CabinChoice,
+    /// paper's, the default), or `weighted`: ISO 2631-1 Wk a_w at the
+    /// driver seat.
+    #[arg(long, value_enum)]
+    cabin_objective: Option<CabinChoice>,
     #[command(flatten)]
     scenarios: ScenarioArgs,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
-    /// Output directory.
-    #[arg(long, value_name = "DIR", default_value = "out/optimize")]
-    out: PathBuf,
+    /// Output directory (default out/optimize).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
     /// Continue an interrupted run from DIR/checkpoint.json (writes to DIR).
+    /// Options given beside it must agree with the checkpoint.
     #[arg(long, value_name = "DIR")]
     resume: Option<PathBuf>,
     /// Replace whatever the output directory holds (by default a directory
@@ -209,14 +212,116 @@ impl Target {
     }
 }
 
+fn cabin_name(c: CabinObjective) -> &'static str {
+    match c {
+        CabinObjective::Unweighted => "unweighted",
+        CabinObjective::Weighted => "weighted",
+    }
+}
+
+/// The options given beside `--resume DIR` must agree with its checkpoint.
+fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
+    use crate::resume::{same, same_folder, same_truck};
+    same(dir, "--problem", a.problem.as_deref(), cp.problem.as_str())?;
+    same(
+        dir,
+        "--algorithm",
+        a.algorithm.as_deref(),
+        cp.algorithm.as_str(),
+    )?;
+    same(dir, "--pop", a.pop, cp.settings.pop)?;
+    same(dir, "--gens", a.gens, cp.settings.gens)?;
+    same(dir, "--seed", a.seed, cp.settings.seed)?;
+    same_folder(dir, a.out.as_deref())?;
+    let ctx: Option<StudyContext> = (cp.problem == SUSPENSION_PROBLEM)
+        .then(|| serde_json::from_value(cp.context.clone()).ok())
+        .flatten();
+    same_truck(dir, &a.truck, ctx.as_ref().map(|c| c.truck_toml.as_str()))?;
+    let Some(ctx) = ctx else {
+        let given = a
+            .road_seed
+            .map(|s| ("--road-seed", s.to_string()))
+            .or(a
+                .cabin_objective
+                .map(|c| ("--cabin-objective", cabin_name(c.into()).to_string())))
+            .or(a.scenarios.first_given());
+        return match given {
+            Some((flag, value)) => Err(CliError::usage(
+                flag,
+                value,
+                format!(
+                    "the run in {} optimises the test problem {}, which has no road or cabin; \
+                     leave the option out to continue it",
+                    dir.display(),
+                    cp.problem
+                ),
+            )),
+            None => Ok(()),
+        };
+    };
+    same(dir, "--road-seed", a.road_seed, ctx.scenario.road_seed)?;
+    same(
+        dir,
+        "--cabin-objective",
+        a.cabin_objective.map(|c| cabin_name(c.into())),
+        cabin_name(ctx.scenario.cabin_objective),
+    )?;
+    if let Some((flag, value)) = a.scenarios.first_given() {
+        let stored = match &ctx.robust {
+            Some(r) => format!(
+                "{}, {}, stroke margin {} mm, racing {}",
+                r.set.describe(),
+                r.aggregate.label(),
+                r.stroke_margin_mm,
+                if r.racing { "on" } else { "off" }
+            ),
+            None => format!("the single road of seed {}", ctx.scenario.road_seed),
+        };
+        let training = a.scenarios.spec(&ctx.scenario)?;
+        let holdout = a.scenarios.holdout()?;
+        let holdout_differs = holdout.is_some() && holdout != ctx.holdout_seeds;
+        let training_differs = flag != "--holdout-seeds" && training != ctx.robust;
+        if training_differs || holdout_differs {
+            let (flag, value, stored) = if training_differs {
+                (flag, value, stored)
+            } else {
+                (
+                    "--holdout-seeds",
+                    a.scenarios.holdout_seeds.clone().unwrap_or_default(),
+                    match &ctx.holdout_seeds {
+                        Some(h) => {
+                            format!("held-out seeds {}", haulride::suspension::seeds_text(h))
+                        }
+                        None => "the default held-out seeds".into(),
+                    },
+                )
+            };
+            return Err(CliError::usage(
+                flag,
+                value,
+                format!(
+                    "the scenarios it gives contradict the checkpoint in {}, whose run has {stored}; \
+                     leave the option out to continue the stored run, or start a new run with --force",
+                    dir.display()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<()> {
     crate::common::set_threads(a.threads)?;
     let threads = rayon::current_num_threads();
     check_budget(a.pop.unwrap_or(0), a.gens.unwrap_or(0))?;
     // The folder is claimed (locked, checked writable, emptied or kept)
     // before anything is computed.
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("out/optimize"));
     let lock = claim_output(
-        a.resume.as_ref().unwrap_or(&a.out),
+        a.resume.as_ref().unwrap_or(&out),
         a.resume.is_some(),
         a.force,
     )?;
@@ -226,13 +331,20 @@ pub fn run(a: Args) -> Result<()> {
     let (target, dir, checkpoint) = match &a.resume {
         Some(dir) => {
             let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
+            check_resume_options(&a, dir, &cp)?;
             (Target::from_checkpoint(&cp)?, dir.clone(), Some(cp))
         }
         None => {
-            let cabin = CabinObjective::from(a.cabin_objective);
+            let cabin = CabinObjective::from(a.cabin_objective.unwrap_or(CabinChoice::Unweighted));
             (
-                Target::build(&a.problem, &a.truck, a.road_seed, cabin, &a.scenarios)?,
-                a.out.clone(),
+                Target::build(
+                    a.problem.as_deref().unwrap_or(SUSPENSION_PROBLEM),
+                    &a.truck,
+                    a.road_seed.unwrap_or(1),
+                    cabin,
+                    &a.scenarios,
+                )?,
+                out,
                 None,
             )
         }
@@ -256,10 +368,10 @@ pub fn run(a: Args) -> Result<()> {
             let (dp, dg) = target.defaults();
             check_budget(a.pop.unwrap_or(dp), a.gens.unwrap_or(dg))?;
             let settings = CampaignSettings::with_algorithm(
-                &a.algorithm,
+                a.algorithm.as_deref().unwrap_or("nsga2"),
                 a.pop.unwrap_or(dp),
                 a.gens.unwrap_or(dg),
-                a.seed,
+                a.seed.unwrap_or(1),
             )?;
             if !a.quiet {
                 errln!(

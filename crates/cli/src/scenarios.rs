@@ -57,8 +57,9 @@ pub struct ScenarioArgs {
     pub scenarios: Option<PathBuf>,
     /// How each objective is aggregated over the scenarios: mean, cvar:0.9
     /// (the mean of the worst 10 %) or worst.
-    #[arg(long, value_name = "mean|cvar:A|worst", default_value = "mean")]
-    pub aggregate: AggregateArg,
+    /// (default mean).
+    #[arg(long, value_name = "mean|cvar:A|worst")]
+    pub aggregate: Option<AggregateArg>,
     /// Safety margin inside the stroke band at both ends (mm), held on every
     /// scenario (default 0 for one road, 3 for several; docs/scenarios.md).
     #[arg(long, value_name = "MM")]
@@ -107,10 +108,33 @@ impl ScenarioArgs {
         };
         Ok(Some(RobustSpec {
             set,
-            aggregate: self.aggregate.0,
+            aggregate: self.aggregate.map_or(Aggregate::Mean, |a| a.0),
             stroke_margin_mm: margin,
             racing: !self.no_racing,
         }))
+    }
+
+    /// The first of these options given on the command line, with its
+    /// value as given, if any.
+    pub fn first_given(&self) -> Option<(&'static str, String)> {
+        if let Some(s) = &self.road_seeds {
+            return Some(("--road-seeds", s.clone()));
+        }
+        if let Some(p) = &self.scenarios {
+            return Some(("--scenarios", p.display().to_string()));
+        }
+        if let Some(a) = &self.aggregate {
+            return Some(("--aggregate", a.0.label()));
+        }
+        if let Some(m) = self.stroke_margin_mm {
+            return Some(("--stroke-margin-mm", m.to_string()));
+        }
+        if self.no_racing {
+            return Some(("--no-racing", "on".into()));
+        }
+        self.holdout_seeds
+            .as_ref()
+            .map(|s| ("--holdout-seeds", s.clone()))
     }
 
     /// The held-out seeds, if given.

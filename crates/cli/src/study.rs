@@ -28,12 +28,12 @@ pub struct Args {
     /// Generations, the initial population counted (default 30, or 4 with --quick).
     #[arg(long)]
     gens: Option<usize>,
-    /// Seed of the optimiser.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Seed of the road shared by the validation and every design.
-    #[arg(long, default_value_t = 1)]
-    road_seed: u64,
+    /// Seed of the optimiser (default 1).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Seed of the road shared by the validation and every design (default 1).
+    #[arg(long)]
+    road_seed: Option<u64>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -50,8 +50,9 @@ pub struct Args {
     #[arg(long)]
     png: bool,
     /// Continue an interrupted study in --out DIR from its optimiser
-    /// checkpoint (truck, scenario, budget and seeds come from it).
-    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed", "robust", "holdout_seeds"])]
+    /// checkpoint (truck, scenario, budget and seeds come from it; options
+    /// given beside it must agree with it).
+    #[arg(long)]
     resume: bool,
     /// Replace whatever the output directory holds (by default a directory
     /// that holds files is refused).
@@ -105,6 +106,59 @@ impl StudyObserver for Bar {
     }
 }
 
+/// The options given beside `study --resume` must agree with the
+/// checkpoint of `DIR/optimize`.
+fn check_resume_options(a: &Args, truck: &TruckArgs, cp: &Checkpoint) -> Result<()> {
+    use crate::resume::{same, same_truck};
+    let dir = a.out.join("optimize");
+    if a.quick {
+        let (p, g) = (cp.settings.pop, cp.settings.gens);
+        same(
+            &dir,
+            "--quick",
+            Some("population 24 x 4 generations".to_string()),
+            format!("population {p} x {g} generations"),
+        )?;
+    }
+    same(&dir, "--pop", a.pop, cp.settings.pop)?;
+    same(&dir, "--gens", a.gens, cp.settings.gens)?;
+    same(&dir, "--seed", a.seed, cp.settings.seed)?;
+    let ctx: haulride::suspension::StudyContext = serde_json::from_value(cp.context.clone())
+        .map_err(|e| {
+            crate::error::CliError::from(haulride_optim::runner::RunError::Checkpoint {
+                file: dir.join("checkpoint.json").display().to_string(),
+                message: format!("not a suspension checkpoint: {e}"),
+            })
+        })?;
+    same_truck(&dir, truck, Some(&ctx.truck_toml))?;
+    same(&dir, "--road-seed", a.road_seed, ctx.scenario.road_seed)?;
+    if a.robust {
+        let stored_robust = ctx.robust.as_ref().map(|r| &r.set);
+        let wanted = haulride::paper::pipeline::robust_study_spec();
+        same(
+            &dir,
+            "--robust",
+            Some(wanted.set.describe()),
+            stored_robust.map_or_else(|| "the single road, not robust".into(), |s| s.describe()),
+        )?;
+    }
+    if let Some(text) = &a.holdout_seeds {
+        let given = haulride::suspension::parse_seeds(text, "command line", "--holdout-seeds")?;
+        if ctx.holdout_seeds.as_ref() != Some(&given) {
+            same(
+                &dir,
+                "--holdout-seeds",
+                Some(text.clone()),
+                ctx.holdout_seeds.as_deref().map_or_else(
+                    || "the default seeds".into(),
+                    haulride::suspension::seeds_text,
+                ),
+            )?;
+        }
+    }
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<()> {
     crate::common::set_threads(a.threads)?;
     crate::common::check_budget(a.pop.unwrap_or(0), a.gens.unwrap_or(0))?;
@@ -122,8 +176,8 @@ pub fn run(a: Args) -> Result<()> {
     settings.pop = a.pop.unwrap_or(settings.pop);
     settings.gens = a.gens.unwrap_or(settings.gens);
     crate::common::check_budget(settings.pop, settings.gens)?;
-    settings.seed = a.seed;
-    settings.road_seed = a.road_seed;
+    settings.seed = a.seed.unwrap_or(1);
+    settings.road_seed = a.road_seed.unwrap_or(1);
     settings.png = a.png;
     if a.robust {
         settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
@@ -138,6 +192,7 @@ pub fn run(a: Args) -> Result<()> {
     if a.resume {
         // Size the progress bar by the checkpoint's budget.
         let cp = Checkpoint::read(&a.out.join("optimize").join("checkpoint.json"))?;
+        check_resume_options(&a, &truck_args, &cp)?;
         settings.pop = cp.settings.pop;
         settings.gens = cp.settings.gens;
         done_gens = cp.history.len();

@@ -272,3 +272,100 @@ fn inconsistent_checkpoints_are_clear_errors_not_panics() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn resume_with_options_that_contradict_the_checkpoint_is_refused() {
+    let dir = stopped_run("options");
+    let d = dir.to_str().unwrap().to_string();
+    for (extra, flag, given, stored) in [
+        (vec!["--pop", "20"], "--pop", "20", "10"),
+        (vec!["--gens", "9"], "--gens", "9", "6"),
+        (vec!["--seed", "8"], "--seed", "8", "3"),
+        (
+            vec!["--algorithm", "nsga3"],
+            "--algorithm",
+            "nsga3",
+            "nsga2",
+        ),
+        (vec!["--problem", "zdt2"], "--problem", "zdt2", "zdt1"),
+    ] {
+        let (code, err) = resume(&dir, &extra);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(
+            err.contains(&format!("`{flag}` = {given}"))
+                && err.contains(&format!("has {flag} {stored}"))
+                && err.contains(&d),
+            "{extra:?}: {err}"
+        );
+    }
+    let other = fresh_dir("resume-options-other");
+    let (code, err) = resume(&dir, &["--out", other.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("`--out`") && err.contains(&d), "{err}");
+    // A test problem has no truck or road.
+    let (code, err) = resume(&dir, &["--road-seed", "2"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("`--road-seed` = 2") && err.contains("zdt1"),
+        "{err}"
+    );
+    // Options that agree with the checkpoint are fine, and so is --out DIR.
+    let (code, err) = resume(&dir, &["--pop", "10", "--seed", "3", "--out", &d]);
+    assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn resume_with_another_truck_or_scenario_is_refused() {
+    let dir = fresh_dir("resume-susp-options");
+    let d = dir.to_str().unwrap().to_string();
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--pop",
+        "8",
+        "--gens",
+        "3",
+        "--quiet",
+        "--out",
+        &d,
+        "--stop-after-gen",
+        "2",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    // The truck file's payload mass changed since the run started.
+    let toml = checkpoint(&dir)["context"]["truck_toml"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let truck = dir.with_extension("truck.toml");
+    std::fs::write(&truck, toml.replace("m_p_kg = 64000.0", "m_p_kg = 70000.0")).unwrap();
+    let (code, err) = resume(&dir, &["--truck", truck.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("`--truck`")
+            && err.contains("m_p_kg = 70000.0` here, `m_p_kg = 64000.0` in the checkpoint"),
+        "{err}"
+    );
+    for (extra, flag) in [
+        (vec!["--road-seed", "5"], "`--road-seed` = 5"),
+        (
+            vec!["--cabin-objective", "weighted"],
+            "`--cabin-objective` = weighted",
+        ),
+        (vec!["--road-seeds", "1-3"], "`--road-seeds` = 1-3"),
+    ] {
+        let (code, err) = resume(&dir, &extra);
+        assert_eq!(code, 2, "{extra:?}: {err}");
+        assert!(err.contains(flag) && err.contains(&d), "{extra:?}: {err}");
+    }
+    // The stored truck itself is accepted.
+    let cp = checkpoint(&dir);
+    std::fs::write(&truck, cp["context"]["truck_toml"].as_str().unwrap()).unwrap();
+    let (code, err) = resume(
+        &dir,
+        &["--truck", truck.to_str().unwrap(), "--road-seed", "1"],
+    );
+    assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_file(truck);
+    let _ = std::fs::remove_dir_all(dir);
+}

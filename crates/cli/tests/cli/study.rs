@@ -346,8 +346,19 @@ fn study_resumes_an_interrupted_optimisation() {
     let meta = json(&dir.join("study.json"));
     assert_eq!(meta["budget"], "quick");
     assert!(dir.join("report.html").exists());
-    // --resume takes the budget from the checkpoint.
-    let (code, _, err) = haulride(&["study", "--resume", "--quick", "--out", d]);
+    // --resume takes the budget from the checkpoint: an option that
+    // contradicts it is refused, naming the stored value.
+    let (code, _, err) = haulride(&["study", "--resume", "--pop", "30", "--out", d]);
     assert_eq!(code, 2, "conflicting options are refused: {err}");
+    assert!(
+        err.contains("`--pop` = 30") && err.contains("has --pop 24"),
+        "{err}"
+    );
+    let (code, _, err) = haulride(&["study", "--resume", "--seed", "5", "--out", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("`--seed` = 5") && err.contains("has --seed 1"),
+        "{err}"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
