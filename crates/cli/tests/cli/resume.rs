@@ -217,16 +217,16 @@ fn sealed_edit(dir: &Path, edit: impl FnOnce(&mut haulride_optim::runner::Checkp
     cp.write(&path).unwrap();
 }
 
+/// A change of a checkpoint.
+type Edit = Box<dyn FnOnce(&mut haulride_optim::runner::Checkpoint)>;
+
 #[test]
 fn inconsistent_checkpoints_are_clear_errors_not_panics() {
     use haulride_optim::AnyState;
     let dir = stopped_run("inconsistent");
     let original = read(&dir.join("checkpoint.json"));
     let restore = || std::fs::write(dir.join("checkpoint.json"), &original).unwrap();
-    let cases: Vec<(
-        &str,
-        Box<dyn FnOnce(&mut haulride_optim::runner::Checkpoint)>,
-    )> = vec![
+    let cases: Vec<(&str, Edit)> = vec![
         // The case: an empty history panicked in the driver.
         ("history is empty", Box::new(|cp| cp.history.clear())),
         (
