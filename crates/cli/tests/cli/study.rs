@@ -305,6 +305,46 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert!(html.contains("No feasible design was found"));
     // No front figures and no held-out figure (no key points).
     assert_eq!(html.matches("<figure").count(), FIGURES.len() - 3);
+
+    // An edited study.json (issue 14): the report never prints a budget
+    // that contradicts the stored evaluations.
+    let meta_path = dir.join("study.json");
+    let original = read(&meta_path);
+    let mut meta: serde_json::Value = serde_json::from_str(&original).unwrap();
+    meta["pop"] = 400.into();
+    meta["gens"] = 30.into();
+    meta["budget"] = "paper".into();
+    std::fs::write(&meta_path, meta.to_string()).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("study.json")
+            && err.contains("population 400 x 30 generations")
+            && err.contains("24 x 4")
+            && err.contains("contradicts itself"),
+        "{err}"
+    );
+    let mut meta: serde_json::Value = serde_json::from_str(&original).unwrap();
+    meta["budget"] = "paper".into();
+    std::fs::write(&meta_path, meta.to_string()).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("budget `paper`") && err.contains("`quick`"),
+        "{err}"
+    );
+    // A row removed from the archive is caught the same way.
+    std::fs::write(&meta_path, &original).unwrap();
+    let archive = dir.join("optimize/evaluations.csv");
+    let rows = read(&archive);
+    let cut: String = rows.lines().take(50).map(|l| format!("{l}\n")).collect();
+    std::fs::write(&archive, cut).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("49 rows in evaluations.csv"), "{err}");
+    std::fs::write(&archive, rows).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 0, "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -140,7 +140,7 @@ impl StudyData {
         }
         let opt = dir.join(files::OPTIMIZE_DIR);
         let kp = opt.join("keypoints.json");
-        Ok(StudyData {
+        let data = StudyData {
             meta: read_json(&meta_path)?,
             validation: read_json(&dir.join(files::VALIDATION))?,
             validation_series: read_json(&dir.join(files::VALIDATION_SERIES))?,
@@ -156,6 +156,62 @@ impl StudyData {
             designs: read_json(&dir.join(files::DESIGN_SERIES))?,
             struts: read_json(&dir.join(files::STRUTS))?,
             wbv: read_json(&dir.join(files::WBV))?,
+        };
+        data.check_budget(dir)?;
+        Ok(data)
+    }
+
+    /// The budget in `study.json` (population, generations, seed, budget
+    /// name) must be the one the stored optimisation ran with: its
+    /// `run.json`, `history.csv` and the rows of `evaluations.csv`. A
+    /// report never prints a budget its evaluations contradict.
+    fn check_budget(&self, dir: &Path) -> Result<()> {
+        let opt = dir.join(files::OPTIMIZE_DIR);
+        let (m, run) = (&self.meta, &self.run);
+        let archive = opt.join("evaluations.csv");
+        let rows = std::fs::read_to_string(&archive)
+            .map_err(|e| Error::io(&archive, e))?
+            .lines()
+            .skip(1)
+            .filter(|l| !l.trim().is_empty())
+            .count();
+        let last = self.history.last().map_or(0, |h| h.evaluations);
+        let name = super::pipeline::budget_name(m.pop, m.gens);
+        let mut wrong = Vec::new();
+        if (m.pop, m.gens, m.optimiser_seed) != (run.pop, run.gens, run.seed) {
+            wrong.push(format!(
+                "population {} x {} generations, seed {} in study.json, but {} x {}, seed {} in {}/run.json",
+                m.pop, m.gens, m.optimiser_seed, run.pop, run.gens, run.seed, files::OPTIMIZE_DIR
+            ));
+        }
+        if m.budget != name {
+            wrong.push(format!(
+                "budget `{}` for population {} x {} generations, which is the `{name}` budget",
+                m.budget, m.pop, m.gens
+            ));
+        }
+        if rows != run.evaluations || last != run.evaluations {
+            wrong.push(format!(
+                "{} evaluations in run.json, {last} in history.csv and {rows} rows in evaluations.csv",
+                run.evaluations
+            ));
+        }
+        if run.evaluations > m.pop.saturating_mul(m.gens) {
+            wrong.push(format!(
+                "{} evaluations, more than population {} x {} generations allows",
+                run.evaluations, m.pop, m.gens
+            ));
+        }
+        if wrong.is_empty() {
+            return Ok(());
+        }
+        Err(Error::Parse {
+            file: dir.join(files::META).display().to_string(),
+            message: format!(
+                "the saved study contradicts itself: {}; the files were edited or belong to \
+                 different runs, so no report is built from them (run the study again)",
+                wrong.join("; ")
+            ),
         })
     }
 }
