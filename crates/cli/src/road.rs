@@ -43,6 +43,8 @@ struct Report {
     #[serde(skip_serializing_if = "Option::is_none")]
     requested_iri_m_per_km: Option<f64>,
     fitted: haulride::road::source::Roughness,
+    /// Warnings about the file's numbers and the fit (empty when none).
+    warnings: Vec<String>,
     /// IRI of the left and right track (golden quarter-car, ASTM E1926).
     #[serde(flatten)]
     iri: Iri,
@@ -61,7 +63,7 @@ pub fn run(a: Args) -> Result<()> {
         None => a.road.source()?,
     };
     let length = positive("--length-m", a.length_m, 400_000.0, "m")?;
-    let profile = source.profile(&truck, length)?;
+    let (profile, mut warnings) = source.profile_with_warnings(&truck, length)?;
     let (file, requested) = match &source {
         RoadSource::File(p) => (p.display().to_string(), None),
         RoadSource::Generated { gd0_m3, .. } => {
@@ -74,6 +76,15 @@ pub fn run(a: Args) -> Result<()> {
         }
     };
     let fitted = analyse(&profile)?;
+    warnings.extend(
+        fitted
+            .warnings
+            .iter()
+            .map(|w| format!("not ISO 8608-like: {w}")),
+    );
+    for w in &warnings {
+        errln!("warning: {w}");
+    }
     let iri = iri(&profile)?;
     let report = Report {
         source: source.describe(),
@@ -83,6 +94,7 @@ pub fn run(a: Args) -> Result<()> {
         requested_gd0_m3: requested,
         requested_iri_m_per_km: a.iri,
         fitted,
+        warnings,
         iri,
     };
     if a.json {
@@ -104,12 +116,16 @@ pub fn run(a: Args) -> Result<()> {
         ),
     }
     let f = &report.fitted;
+    let class = if f.iso8608_like {
+        format!("ISO 8608 class {}", f.class)
+    } else {
+        "not ISO 8608-like, so no class (see the warnings)".to_string()
+    };
     outln!(
-        "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), ISO 8608 class {}",
+        "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), {class}",
         f.gd0_m3 * 1e6,
         f.left_gd0_m3 * 1e6,
         f.right_gd0_m3 * 1e6,
-        f.class
     );
     outln!(
         "  IRI (golden quarter-car, ASTM E1926) {:.2} m/km left, {:.2} m/km right",

@@ -79,6 +79,8 @@ struct Report<'a> {
     summary: &'a Summary,
     /// Whether the run stayed inside the model's validity.
     validity: &'a Validity,
+    /// Warnings about the inputs (a road file's unit); empty when none.
+    warnings: Vec<String>,
     /// ISO 2631-1 evaluation; null when the run is too short for it.
     wbv: Option<&'a CabinWbv>,
     /// Why `wbv` is null.
@@ -139,7 +141,11 @@ pub fn run(a: Args) -> Result<()> {
     let manoeuvres = a.manoeuvres;
     let profile = DrivingProfile::new(speed, duration, manoeuvres)?;
     let source = a.road.source()?;
-    let road = source.profile(&truck, road_length_for(profile.total_distance()))?;
+    let (road, road_warnings) =
+        source.profile_with_warnings(&truck, road_length_for(profile.total_distance()))?;
+    for w in &road_warnings {
+        errln!("warning: {w}");
+    }
     let prepared = Prepared::new(&truck, load)?;
     let started = std::time::Instant::now();
     let (stats, series) = prepared.run_recorded(&road, &profile, dt, output_hz)?;
@@ -174,6 +180,7 @@ pub fn run(a: Args) -> Result<()> {
         dt_s: dt,
         summary: &summary,
         validity: &validity,
+        warnings: road_warnings,
         wbv: wbv.as_ref(),
         wbv_not_evaluated,
         seat_axes: seat_axes

@@ -429,3 +429,113 @@ fn road_out_is_written_atomically_without_leftovers() {
     assert_ne!(code, 0);
     assert!(err.contains("/proc/no-such-dir"), "{err}");
 }
+
+/// A profile CSV with both tracks at `height(distance)`, 0.05 m apart over
+/// 1000 m.
+fn profile_file(dir: &Path, name: &str, height: impl Fn(f64) -> f64) -> String {
+    let mut text = String::from("distance_m,left_m,right_m\n");
+    for i in 0..=20_000 {
+        let d = i as f64 * 0.05;
+        let h = height(d);
+        text.push_str(&format!("{d},{h},{h}\n"));
+    }
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_str().unwrap().to_string()
+}
+
+#[test]
+fn road_files_in_the_wrong_unit_are_warned_about() {
+    // The case: `road --out`, heights x 1000, then `simulate
+    // --road-file`: a warning naming the file and millimetres, on stderr
+    // and in the JSON `warnings`.
+    let dir = empty_dir("misuse-road-unit");
+    let r = dir.join("r.csv");
+    let (code, _, err) = haulride(&["road", "--out", r.to_str().unwrap(), "--length-m", "400"]);
+    assert_eq!(code, 0, "{err}");
+    let metres = read(&r);
+    let mm: String = metres
+        .lines()
+        .map(|l| {
+            match l
+                .split(',')
+                .map(str::parse::<f64>)
+                .collect::<Result<Vec<_>, _>>()
+            {
+                Ok(v) => format!("{},{},{}\n", v[0], v[1] * 1e3, v[2] * 1e3),
+                Err(_) => format!("{l}\n"),
+            }
+        })
+        .collect();
+    let r_mm = dir.join("r_mm.csv");
+    std::fs::write(&r_mm, mm).unwrap();
+    let p = r_mm.to_str().unwrap();
+    let (_, out, err) = haulride(&["simulate", "--road-file", p, "--duration-s", "10", "--json"]);
+    no_panic(&err);
+    assert!(
+        err.contains("warning: ") && err.contains("r_mm.csv") && err.contains("millimetres"),
+        "{err}"
+    );
+    if let Ok(v) = serde_json::from_str::<serde_json::Value>(&out) {
+        let w = v["warnings"].as_array().unwrap();
+        assert!(
+            w.iter()
+                .any(|w| w.as_str().unwrap().contains("millimetres")),
+            "{out}"
+        );
+    }
+    let (code, out, err) = haulride(&["road", "--road-file", p, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("millimetres"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["fitted"]["iso8608_like"], false, "{out}");
+    assert!(v["warnings"].as_array().unwrap().len() >= 2, "{out}");
+    // The same profile in metres: no warning at all.
+    let (code, out, err) = haulride(&[
+        "simulate",
+        "--road-file",
+        r.to_str().unwrap(),
+        "--duration-s",
+        "10",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(!err.contains("warning"), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["warnings"], serde_json::json!([]), "{out}");
+    let (code, out, err) = haulride(&["road", "--road-file", r.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(err.is_empty(), "{err}");
+    assert!(out.contains("ISO 8608 class D"), "{out}");
+}
+
+#[test]
+fn profiles_that_are_not_iso_8608_like_get_no_class() {
+    let dir = empty_dir("misuse-road-bumps");
+    // The case: 10 m bumps, once called "class B"; and a 1 m step,
+    // whose PSD falls with exactly w = 2.
+    let bumps = profile_file(&dir, "bumps.csv", |d| {
+        if d > 20.0 && d % 100.0 < 1.0 {
+            10.0
+        } else {
+            0.0
+        }
+    });
+    let step = profile_file(&dir, "step.csv", |d| if d > 500.0 { 1.0 } else { 0.0 });
+    for (p, why) in [(bumps, "bumps"), (step, "a step")] {
+        let (code, out, err) = haulride(&["road", "--road-file", &p]);
+        assert_eq!(code, 0, "{err}");
+        assert!(
+            !out.contains("class B") && !out.contains("ISO 8608 class"),
+            "{out}"
+        );
+        assert!(out.contains("not ISO 8608-like, so no class"), "{out}");
+        assert!(
+            err.contains("not ISO 8608-like") && err.contains(why),
+            "{err}"
+        );
+        let (_, out, _) = haulride(&["road", "--road-file", &p, "--json"]);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["fitted"]["iso8608_like"], false, "{out}");
+    }
+}

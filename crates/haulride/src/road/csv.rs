@@ -65,6 +65,77 @@ pub fn write_csv(profile: &RoadProfile, path: impl AsRef<Path>) -> Result<()> {
     })
 }
 
+/// Largest height (m) of a plausible haul-road profile in metres: a
+/// larger one suggests another unit (or a spike).
+pub const MAX_PLAUSIBLE_HEIGHT_M: f64 = 1.0;
+/// Largest RMS height (m) of a plausible profile in metres; ISO 8608
+/// class H realisations over a few hundred metres have an RMS of the order
+/// of 0.1 m.
+pub const MAX_PLAUSIBLE_RMS_M: f64 = 0.3;
+
+/// Warnings about the unit of a profile read from a file (`source` names
+/// it): heights beyond [`MAX_PLAUSIBLE_HEIGHT_M`] or an RMS beyond
+/// [`MAX_PLAUSIBLE_RMS_M`] are implausible in metres, and the warning says
+/// what the numbers look like: millimetres (or centimetres) when the fitted
+/// ISO 8608 level in metres would exceed
+/// [`super::source::MAX_ROAD_GD0_M3`], a spike when (first) the largest
+/// height is more than 10 times the RMS, else a very rough road or another
+/// unit.
+/// Empty for a plausible profile. The heights are not changed: the file's
+/// numbers are used as metres.
+pub fn unit_warnings(profile: &RoadProfile, source: &str) -> Vec<String> {
+    let mut max_abs = 0.0f64;
+    let mut sum_sq = 0.0;
+    let mut n = 0usize;
+    for &h in profile.left().iter().chain(profile.right()) {
+        max_abs = max_abs.max(h.abs());
+        sum_sq += h * h;
+        n += 1;
+    }
+    if n == 0 {
+        return vec![];
+    }
+    let rms = (sum_sq / n as f64).sqrt();
+    if max_abs <= MAX_PLAUSIBLE_HEIGHT_M && rms <= MAX_PLAUSIBLE_RMS_M {
+        return vec![];
+    }
+    // The fitted level tells a road in another unit (10^6 times the level
+    // for millimetres, 10^4 for centimetres) from a very rough one.
+    let level = super::source::analyse(profile).ok().map(|r| r.gd0_m3);
+    let suspect = match level {
+        _ if max_abs > 10.0 * rms.max(1e-12) => {
+            "a few heights are far above the rest: a spike, a wrong row or a value in another unit"
+                .to_string()
+        }
+        Some(g) if g > super::source::MAX_ROAD_GD0_M3 => format!(
+            "no road in metres is this rough (fitted G_d(n0) = {} m^3, beyond ISO 8608 class H): \
+             the numbers look like millimetres{}; convert the heights to metres",
+            fmt_value(g),
+            if g < 1e4 { " or centimetres" } else { "" }
+        ),
+        _ => "if the file is in millimetres or centimetres, convert it to metres; if the heights \
+              are real, the road is far beyond what a haul truck drives on"
+            .to_string(),
+    };
+    vec![format!(
+        "{source}: heights up to {} with an RMS of {} are implausible in metres for a haul road \
+         (|height| above {MAX_PLAUSIBLE_HEIGHT_M} m or RMS above {MAX_PLAUSIBLE_RMS_M} m); {suspect}; \
+         the file's numbers are used as metres as given",
+        fmt_value(max_abs),
+        fmt_value(rms)
+    )]
+}
+
+/// A value with 4 significant digits, without exponent for ordinary sizes.
+fn fmt_value(v: f64) -> String {
+    if v != 0.0 && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:.3e}")
+    } else {
+        let digits = (3 - v.abs().log10().floor().max(-3.0) as i32).max(0) as usize;
+        format!("{v:.digits$}")
+    }
+}
+
 /// Reads a measured profile from the CSV file `path`, see [`read_csv_str`].
 pub fn read_csv(path: impl AsRef<Path>, options: &CsvImportOptions) -> Result<RoadProfile> {
     let path = path.as_ref();
@@ -274,6 +345,36 @@ fn resample(dist: &[f64], left: &[f64], right: &[f64], fade_in_m: f64) -> Result
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn heights_implausible_in_metres_are_warned_about_with_the_suspected_unit() {
+        let spec = crate::road::RoadSpec {
+            length_m: 400.0,
+            ..crate::road::RoadSpec::new(64e-6, 3.6, 1)
+        };
+        let road = crate::road::generate(&spec).unwrap();
+        assert!(unit_warnings(&road, "r.csv").is_empty());
+        let scale = |k: f64| {
+            RoadProfile::new(
+                road.dx(),
+                road.left().iter().map(|h| h * k).collect(),
+                road.right().iter().map(|h| h * k).collect(),
+            )
+            .unwrap()
+        };
+        let w = unit_warnings(&scale(1000.0), "r.csv");
+        assert_eq!(w.len(), 1);
+        assert!(
+            w[0].starts_with("r.csv: ") && w[0].contains("millimetres"),
+            "{w:?}"
+        );
+        // One spike of 5 m in a plausible road.
+        let mut left = road.left().to_vec();
+        left[3000] = 5.0;
+        let spiky = RoadProfile::new(road.dx(), left, road.right().to_vec()).unwrap();
+        let w = unit_warnings(&spiky, "s.csv");
+        assert!(w[0].contains("spike"), "{w:?}");
+    }
 
     #[test]
     fn coarse_profile_not_at_zero_is_resampled_and_faded() {

@@ -53,7 +53,10 @@ mod psd;
 pub mod source;
 mod spec;
 
-pub use csv::{read_csv, read_csv_str, write_csv, write_csv_to, CsvImportOptions, CSV_HEADER};
+pub use csv::{
+    read_csv, read_csv_str, unit_warnings, write_csv, write_csv_to, CsvImportOptions, CSV_HEADER,
+    MAX_PLAUSIBLE_HEIGHT_M, MAX_PLAUSIBLE_RMS_M,
+};
 pub use error::RoadError;
 pub use generate::{fade_in_factor, generate, harmonics, Harmonics};
 pub use iri::{

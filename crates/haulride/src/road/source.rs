@@ -5,8 +5,9 @@
 use crate::error::Result;
 use crate::input::truck::TruckSpec;
 use crate::road::{
-    fit_roughness, generate, read_csv, welch_psd, CsvImportOptions, Iso8608Class, RoadProfile,
-    RoadSpec, WelchOptions, DEFAULT_N_MAX, DEFAULT_N_MIN, DEFAULT_WAVINESS,
+    fit_roughness, generate, read_csv, unit_warnings, welch_psd, CsvImportOptions, Iso8608Class,
+    RoadProfile, RoadSpec, WelchOptions, DEFAULT_N_MAX, DEFAULT_N_MIN, DEFAULT_WAVINESS,
+    N0_CYCLES_PER_M,
 };
 use serde::Serialize;
 use std::path::PathBuf;
@@ -41,6 +42,22 @@ impl RoadSource {
         }
     }
 
+    /// The profile as [`RoadSource::profile`] gives it, with warnings about
+    /// a file's numbers (heights implausible in metres, see
+    /// [`crate::road::unit_warnings`]); a generated road has none.
+    pub fn profile_with_warnings(
+        &self,
+        truck: &TruckSpec,
+        min_length: f64,
+    ) -> Result<(RoadProfile, Vec<String>)> {
+        let profile = self.profile(truck, min_length)?;
+        let warnings = match self {
+            RoadSource::File(p) => unit_warnings(&profile, &p.display().to_string()),
+            RoadSource::Generated { .. } => vec![],
+        };
+        Ok((profile, warnings))
+    }
+
     /// Short description for reports.
     pub fn describe(&self) -> String {
         match self {
@@ -58,6 +75,28 @@ impl RoadSource {
     }
 }
 
+/// Largest free-fit waviness distance `|w - 2|` of an ISO 8608-like track
+/// (ISO 8608 uses `w = 2`; measured roads lie mostly within 1.5 .. 2.5).
+pub const MAX_WAVINESS_DEVIATION: f64 = 0.75;
+/// Largest scatter of a track's PSD about its free log-log line (the RMS
+/// of `ln G_d` residuals) of an ISO 8608-like track: a factor e^1.2 = 3.3;
+/// Welch estimates of generated roads scatter by about 0.2-0.6.
+pub const MAX_FIT_SCATTER: f64 = 1.2;
+/// Largest crest factor `max|h| / RMS` of an ISO 8608-like track: a
+/// Gaussian track of 10^6 samples reaches about 5.3; a few isolated bumps
+/// or steps reach far more.
+pub const MAX_CREST_FACTOR: f64 = 8.0;
+
+/// Largest crest factor of a track's height differences between grid
+/// points, `max|dh| / RMS(dh)`: a Gaussian track of 10^7 samples reaches
+/// about 5.8; a step or an isolated bump concentrates the differences in a
+/// few samples and reaches far more.
+pub const MAX_SLOPE_CREST_FACTOR: f64 = 12.0;
+/// Largest fitted level of an ISO 8608-like road (m^3): class H starts at
+/// 0.131 m^3 and its geometric mean is 0.262 m^3; a level above 1 m^3 is
+/// no road in metres (heights in millimetres give 10^6 times the level).
+pub const MAX_ROAD_GD0_M3: f64 = 1.0;
+
 /// Roughness of a profile's two tracks.
 #[derive(Clone, Debug, Serialize)]
 pub struct Roughness {
@@ -67,14 +106,52 @@ pub struct Roughness {
     pub right_gd0_m3: f64,
     /// Geometric mean of both (m^3).
     pub gd0_m3: f64,
-    /// ISO 8608 class of the mean.
+    /// ISO 8608 class of the mean (`?` beyond the classes); meaningful only
+    /// when `iso8608_like`.
     pub class: String,
     /// Free-fit waviness of the left and right track.
     pub waviness: [f64; 2],
+    /// RMS of the `ln G_d` residuals about the free log-log line, left and
+    /// right.
+    pub fit_scatter: [f64; 2],
+    /// `max|h| / RMS` of the left and right track (mean removed).
+    pub crest_factor: [f64; 2],
+    /// `max|dh| / RMS(dh)` of the height differences between grid points,
+    /// left and right.
+    pub slope_crest_factor: [f64; 2],
+    /// Whether both tracks look like ISO 8608 roads: waviness within
+    /// [`MAX_WAVINESS_DEVIATION`] of 2, scatter at most [`MAX_FIT_SCATTER`],
+    /// crest factors at most [`MAX_CREST_FACTOR`] and
+    /// [`MAX_SLOPE_CREST_FACTOR`], a level of at most [`MAX_ROAD_GD0_M3`].
+    /// When not, the class says nothing about the profile.
+    pub iso8608_like: bool,
+    /// Why the profile is not ISO 8608-like (empty when it is).
+    pub warnings: Vec<String>,
+}
+
+/// Crest factor of a track with its mean removed.
+fn crest_factor(track: &[f64]) -> f64 {
+    let n = track.len().max(1) as f64;
+    let mean = track.iter().sum::<f64>() / n;
+    let rms = (track.iter().map(|h| (h - mean).powi(2)).sum::<f64>() / n).sqrt();
+    let peak = track.iter().map(|h| (h - mean).abs()).fold(0.0, f64::max);
+    if rms > 0.0 {
+        peak / rms
+    } else {
+        0.0
+    }
+}
+
+/// Crest factor of a track's differences between neighbouring points.
+fn slope_crest_factor(track: &[f64]) -> f64 {
+    let d: Vec<f64> = track.windows(2).map(|w| w[1] - w[0]).collect();
+    crest_factor(&d)
 }
 
 /// Welch PSD and ISO 8608 fit of both tracks over the generation band
-/// `[0.011, 2.83]` cycles/m (or what the profile's length allows).
+/// `[0.011, 2.83]` cycles/m (or what the profile's length allows), and
+/// whether the profile looks like an ISO 8608 road at all (see
+/// [`Roughness::iso8608_like`]).
 pub fn analyse(profile: &RoadProfile) -> Result<Roughness> {
     let n = profile.left().len();
     let mut seg = 4096usize;
@@ -86,16 +163,82 @@ pub fn analyse(profile: &RoadProfile) -> Result<Roughness> {
     let lo = DEFAULT_N_MIN.max(2.0 / (seg as f64 * dx));
     let fit = |track: &[f64]| -> Result<_> {
         let s = welch_psd(track, dx, &opts)?;
-        Ok(fit_roughness(&s, lo, DEFAULT_N_MAX, DEFAULT_WAVINESS)?)
+        let f = fit_roughness(&s, lo, DEFAULT_N_MAX, DEFAULT_WAVINESS)?;
+        // Scatter about the free line ln G = ln G0_free - w ln(n / n0).
+        let (mut sum, mut count) = (0.0, 0usize);
+        for (&nk, &g) in s.n.iter().zip(&s.gd) {
+            if nk > 0.0 && nk >= lo && nk <= DEFAULT_N_MAX && g > 0.0 {
+                let line = f.gd0_free_m3.ln() - f.waviness_free * (nk / N0_CYCLES_PER_M).ln();
+                sum += (g.ln() - line).powi(2);
+                count += 1;
+            }
+        }
+        Ok((f, (sum / count.max(1) as f64).sqrt()))
     };
-    let l = fit(profile.left())?;
-    let r = fit(profile.right())?;
+    let (l, l_scatter) = fit(profile.left())?;
+    let (r, r_scatter) = fit(profile.right())?;
     let gd0 = (l.gd0_m3 * r.gd0_m3).sqrt();
+    let waviness = [l.waviness_free, r.waviness_free];
+    let fit_scatter = [l_scatter, r_scatter];
+    let crest = [crest_factor(profile.left()), crest_factor(profile.right())];
+    let slope_crest = [
+        slope_crest_factor(profile.left()),
+        slope_crest_factor(profile.right()),
+    ];
+    let class = Iso8608Class::classify(gd0).map(|c| c.letter().to_string());
+    let mut warnings = Vec::new();
+    for (i, side) in ["left", "right"].iter().enumerate() {
+        if (waviness[i] - DEFAULT_WAVINESS).abs() > MAX_WAVINESS_DEVIATION {
+            warnings.push(format!(
+                "the {side} track's PSD falls with waviness {:.2}, not about 2 (ISO 8608 allows \
+                 {:.2} .. {:.2} here)",
+                waviness[i],
+                DEFAULT_WAVINESS - MAX_WAVINESS_DEVIATION,
+                DEFAULT_WAVINESS + MAX_WAVINESS_DEVIATION
+            ));
+        }
+        if fit_scatter[i] > MAX_FIT_SCATTER {
+            warnings.push(format!(
+                "the {side} track's PSD scatters by {:.2} (ln units) about a straight log-log line \
+                 (at most {MAX_FIT_SCATTER} for an ISO 8608-like road)",
+                fit_scatter[i]
+            ));
+        }
+        if crest[i] > MAX_CREST_FACTOR {
+            warnings.push(format!(
+                "the {side} track's largest height is {:.1} times its RMS: a few bumps, steps or \
+                 spikes, not random roughness (at most {MAX_CREST_FACTOR} for an ISO 8608-like road)",
+                crest[i]
+            ));
+        }
+    }
+    for (i, side) in ["left", "right"].iter().enumerate() {
+        if slope_crest[i] > MAX_SLOPE_CREST_FACTOR {
+            warnings.push(format!(
+                "the {side} track's largest height change between neighbouring points is {:.1} \
+                 times their RMS: a step or isolated bumps, not random roughness (at most \
+                 {MAX_SLOPE_CREST_FACTOR} for an ISO 8608-like road)",
+                slope_crest[i]
+            ));
+        }
+    }
+    if class.is_err() || gd0 > MAX_ROAD_GD0_M3 {
+        warnings.push(format!(
+            "the fitted level G_d(n0) = {gd0:.3e} m^3 is beyond any ISO 8608 road (class H \
+             starts at 0.131 m^3; at most {MAX_ROAD_GD0_M3} m^3 is accepted as a road): are the \
+             heights in metres?"
+        ));
+    }
     Ok(Roughness {
         left_gd0_m3: l.gd0_m3,
         right_gd0_m3: r.gd0_m3,
         gd0_m3: gd0,
-        class: Iso8608Class::classify(gd0)?.letter().to_string(),
-        waviness: [l.waviness_free, r.waviness_free],
+        class: class.unwrap_or_else(|_| "?".into()),
+        waviness,
+        fit_scatter,
+        crest_factor: crest,
+        slope_crest_factor: slope_crest,
+        iso8608_like: warnings.is_empty(),
+        warnings,
     })
 }
