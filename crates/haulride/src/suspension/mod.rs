@@ -26,7 +26,10 @@ pub use holdout::{
 };
 pub use keypoints::{key_points, FrontMember, KeyPoints, PAPER_E, PAPER_TABLE4};
 pub use outputs::{keypoints_json, keypoints_markdown, suspension_columns, TABLE4_ROWS};
-pub use problem::{SuspensionProblem, FAILED_OBJECTIVE, OBJECTIVE_NAMES, STROKE_NAMES};
+pub use problem::{
+    outside_validity, SuspensionProblem, FAILED_OBJECTIVE, OBJECTIVE_NAMES, STROKE_NAMES,
+    VALIDITY_PENALTY,
+};
 pub use robust::{
     RobustOutcome, RobustSpec, ScenarioEvaluator, ScenarioProblem, ScenarioValue,
     DEFAULT_ROBUST_MARGIN_MM,
