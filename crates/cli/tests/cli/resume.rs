@@ -369,3 +369,88 @@ fn resume_with_another_truck_or_scenario_is_refused() {
     let _ = std::fs::remove_file(truck);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Runs `haulride ARGS` and sends `signal` once its stderr has shown a line
+/// containing `marker` and `delay` has passed; returns (code, stderr).
+fn signalled(
+    args: &[&str],
+    marker: &str,
+    delay: std::time::Duration,
+    signal: i32,
+) -> (i32, String) {
+    use std::io::{BufRead, BufReader, Read};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_haulride"))
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut seen = String::new();
+    loop {
+        let mut line = String::new();
+        if err.read_line(&mut line).unwrap() == 0 {
+            break;
+        }
+        seen.push_str(&line);
+        if line.contains(marker) {
+            std::thread::sleep(delay);
+            let pid = i32::try_from(child.id()).unwrap();
+            // SAFETY: kill(2) on our own child's pid has no memory effects.
+            assert_eq!(unsafe { libc::kill(pid, signal) }, 0);
+            break;
+        }
+    }
+    let mut rest = String::new();
+    err.read_to_string(&mut rest).unwrap();
+    seen.push_str(&rest);
+    let status = child.wait().unwrap();
+    (status.code().unwrap_or(-1), seen)
+}
+
+#[test]
+fn sigint_during_the_initial_population_leaves_a_checkpoint_that_resumes_identically() {
+    let full = fresh_dir("resume-sigint-full");
+    let part = fresh_dir("resume-sigint-part");
+    let base = ["optimize", "--pop", "64", "--gens", "2", "--seed", "5"];
+    let mut a = base.to_vec();
+    a.extend(["--out", full.to_str().unwrap(), "--quiet"]);
+    let (code, _, err) = haulride(&a);
+    assert_eq!(code, 0, "{err}");
+    for (signal, name) in [(libc::SIGINT, "SIGINT"), (libc::SIGTERM, "SIGTERM")] {
+        let _ = std::fs::remove_dir_all(&part);
+        let mut b = base.to_vec();
+        b.extend(["--out", part.to_str().unwrap()]);
+        // "optimising ..." is printed just before the initial population is
+        // evaluated; 64 designs take well over the 200 ms waited.
+        let (code, err) = signalled(
+            &b,
+            "optimising suspension",
+            std::time::Duration::from_millis(200),
+            signal,
+        );
+        no_panic(&err);
+        assert_eq!(code, 130, "{name}: {err}");
+        assert!(
+            err.contains("interrupt: finishing this generation")
+                && err.contains("stopped after generation 1 of 2")
+                && err.contains("--resume"),
+            "{name}: {err}"
+        );
+        let cp = checkpoint(&part);
+        assert_eq!(cp["history"].as_array().unwrap().len(), 1, "{name}");
+        assert_eq!(read(&part.join("evaluations.csv")).lines().count(), 1 + 64);
+        let (code, err) = resume(&part, &[]);
+        assert_eq!(code, 0, "{name}: {err}");
+        for f in ["pareto.csv", "evaluations.csv"] {
+            assert_eq!(
+                read(&full.join(f)),
+                read(&part.join(f)),
+                "{name}: {f} differs after the resume"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(full);
+    let _ = std::fs::remove_dir_all(part);
+}
