@@ -539,3 +539,43 @@ fn profiles_that_are_not_iso_8608_like_get_no_class() {
         assert_eq!(v["fitted"]["iso8608_like"], false, "{out}");
     }
 }
+
+#[test]
+fn a_truck_whose_centre_of_gravity_lies_beyond_an_axle_is_named_as_the_cause() {
+    // Once "strut FL ... lifts more than the -87153 kN it carries": the
+    // payload's CG behind the rear axle makes the front struts' static load
+    // negative. The message now names the field, the CG and the axle load.
+    let dir = empty_dir("misuse-truck-cg");
+    let preset = haulride::input::truck::TruckSpec::cat775().to_toml_string();
+    assert!(preset.contains("X_p_m = 2.66"), "{preset}");
+    for (from, to, key, axle) in [
+        ("X_p_m = 2.66", "X_p_m = 6.0", "payload.X_p_m", "front axle"),
+        ("X_p_m = 2.66", "X_p_m = -2.0", "payload.X_p_m", "rear axle"),
+        (
+            "X_b0_m = 1.39",
+            "X_b0_m = 7.9",
+            "chassis.X_b0_m",
+            "front axle",
+        ),
+    ] {
+        let truck = dir.join("truck.toml");
+        std::fs::write(&truck, preset.replace(from, to)).unwrap();
+        let t = truck.to_str().unwrap();
+        for args in [
+            vec!["params", "--truck", t, "--load", "loaded"],
+            vec!["simulate", "--truck", t, "--duration-s", "3"],
+        ] {
+            let (code, _, err) = haulride(&args);
+            no_panic(&err);
+            assert_eq!(code, 2, "{args:?}: {err}");
+            assert!(
+                err.contains("truck.toml")
+                    && err.contains(&format!("`{key}`"))
+                    && err.contains(axle)
+                    && err.contains("tip over")
+                    && !err.contains("it carries"),
+                "{args:?}: {err}"
+            );
+        }
+    }
+}

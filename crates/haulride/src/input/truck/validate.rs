@@ -168,6 +168,8 @@ pub fn validate(spec: &TruckSpec, source: &str) -> Result<()> {
     c.within("cabin.seat_y_m", k.seat_y_m, -5.0, 5.0, "m")?;
     c.within("cabin.seat_z_m", k.seat_z_m, -3.0, 3.0, "m")?;
 
+    sprung_cg_between_axles(spec, source)?;
+
     let h = &spec.hydraulics;
     c.within(
         "hydraulics.r",
@@ -277,5 +279,54 @@ fn bounds(c: &Checker, b: &OptimisationBounds, spec: &TruckSpec) -> Result<()> {
     )?;
     pair("optimisation.D_dv_mm", b.D_dv_mm, 1e-3, 500.0, "mm")?;
     pair("optimisation.stroke_mm", b.stroke_mm, 0.0, 5000.0, "mm")?;
+    Ok(())
+}
+
+/// The combined CG of the sprung masses (body, payload, cabin) must lie
+/// between the axles, empty and with the full payload (and so with any
+/// payload in between, as the CG moves on a line): otherwise one axle's
+/// struts would have to carry a negative static load and no static
+/// equilibrium exists; the error names the position that puts it there
+/// and the axle load it implies, instead of a strut message about gas.
+fn sprung_cg_between_axles(spec: &TruckSpec, source: &str) -> Result<()> {
+    const G: f64 = 9.81;
+    let l = spec.geometry.L_m;
+    let (b, p, k) = (&spec.chassis, &spec.payload, &spec.cabin);
+    for (label, m_p) in [("empty", 0.0), ("loaded", p.m_p_kg)] {
+        let m = b.m_b0_kg + m_p + k.m_c_kg;
+        let x = (b.m_b0_kg * b.X_b0_m + m_p * p.X_p_m + k.m_c_kg * k.X_c_m) / m;
+        if x > 0.0 && x < l {
+            continue;
+        }
+        let front_kn = m * G * (l - x) / l / 1e3;
+        let rear_kn = m * G * x / l / 1e3;
+        // The loaded truck's CG is moved by the payload if the empty one is fine.
+        let (key, value) = if label == "loaded" {
+            ("payload.X_p_m", p.X_p_m)
+        } else {
+            ("chassis.X_b0_m", b.X_b0_m)
+        };
+        let parts = if label == "loaded" {
+            "body, payload and cabin"
+        } else {
+            "body and cabin"
+        };
+        let (where_, axle, load) = if x <= 0.0 {
+            ("ahead of the front axle", "rear", rear_kn)
+        } else {
+            ("behind the rear axle", "front", front_kn)
+        };
+        return Err(Error::invalid(
+            source,
+            key,
+            value,
+            format!(
+                "puts the centre of gravity of the {label} truck's {parts} at \
+                 X = {x:.2} m, {where_} (the axles are at 0 and L_m = {l} m): the {axle} axle \
+                 would have to carry {load:.0} kN, so the truck would tip over; the masses and \
+                 positions of chassis, payload and cabin must put it between the axles"
+            ),
+        ));
+    }
     Ok(())
 }
