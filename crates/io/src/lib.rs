@@ -10,6 +10,9 @@
 //! refused when they hold another run, locked while running, and cleaned of
 //! temporaries left by killed writes.
 //!
+//! A small content digest ([`Fnv1a64`], FNV-1a 64) detects edited or
+//! corrupted files, such as an optimiser checkpoint before it is resumed.
+//!
 //! Errors are [`FileError`]: the operating-system error together with the
 //! path it concerns.
 #![warn(missing_docs)]
