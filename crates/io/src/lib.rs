@@ -10,12 +10,17 @@
 //! refused when they hold another run, locked while running, and cleaned of
 //! temporaries left by killed writes.
 //!
+//! A small content digest ([`Fnv1a64`], FNV-1a 64) detects edited or
+//! corrupted files, such as an optimiser checkpoint before it is resumed.
+//!
 //! Errors are [`FileError`]: the operating-system error together with the
 //! path it concerns.
 #![warn(missing_docs)]
 
+mod digest;
 mod folder;
 
+pub use digest::{digest_text, fnv1a64, Fnv1a64};
 pub use folder::{remove_stale_temporaries, Claim, FolderError, OutputLock, LOCK_FILE};
 
 use std::fs::{self, File, OpenOptions};
