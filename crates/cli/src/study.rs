@@ -76,13 +76,14 @@ fn install_interrupt_handler() {
     });
 }
 
-/// A bar over the stages: validation, each generation, R and O, report.
+/// A bar over the stages: validation, each generation, R and O, the
+/// exposure map, report.
 struct Bar(ProgressBar);
 
 impl StudyObserver for Bar {
     fn stage(&mut self, stage: Stage) {
         // The stage before is done (the generations count themselves).
-        if matches!(stage, Stage::Optimisation | Stage::Report) {
+        if matches!(stage, Stage::Optimisation | Stage::Exposure | Stage::Report) {
             self.0.inc(1);
         }
         self.0.set_message(stage.label());
@@ -169,8 +170,8 @@ pub fn run(a: Args) -> Result<()> {
             a.out.display()
         );
     }
-    // Validation, the generations, R and O, the report.
-    let bar = ProgressBar::new(settings.gens as u64 + 3);
+    // Validation, the generations, R and O, the exposure map, the report.
+    let bar = ProgressBar::new(settings.gens as u64 + 4);
     if a.quiet {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }

@@ -4,13 +4,13 @@
 use crate::common::{positive, print_json, set_threads, TruckArgs};
 use crate::error::{CliError, Result};
 use haulride::error::Error;
-use haulride::exposure::{sweep, to_csv, Cell, RoadLevel, SweepDesign, SweepSpec};
+use haulride::exposure::{
+    heat_map, hours_table, sweep, to_csv, RoadLevel, SweepDesign, SweepReport, SweepSpec,
+};
 use haulride::input::design::Design;
 use haulride::input::load::LoadCase;
 use haulride::road::Iso8608Class;
 use haulride::suspension::PAPER_TABLE4;
-use haulride_plot::{HeatMap, HeatPanel};
-use serde::Serialize;
 use std::path::PathBuf;
 
 /// Options of `sweep`.
@@ -62,16 +62,6 @@ pub struct Args {
     /// Print the JSON on stdout.
     #[arg(long)]
     json: bool,
-}
-
-#[derive(Serialize)]
-struct Report<'a> {
-    haulride_version: &'static str,
-    truck: String,
-    seeds: &'a [u64],
-    duration_s: f64,
-    exposure_h: f64,
-    cells: &'a [Cell],
 }
 
 fn list<T>(flag: &'static str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
@@ -188,18 +178,19 @@ pub fn run(a: Args) -> Result<()> {
     bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
 
-    let report = Report {
-        haulride_version: env!("CARGO_PKG_VERSION"),
+    let report = SweepReport {
+        haulride_version: env!("CARGO_PKG_VERSION").to_string(),
         truck: a.truck.label(),
-        seeds: &spec.seeds,
+        seeds: spec.seeds.clone(),
         duration_s: spec.duration_s,
         exposure_h,
-        cells: &cells,
+        cells,
     };
+    let cells = &report.cells;
     std::fs::create_dir_all(&a.out).map_err(|e| Error::io(&a.out, e))?;
-    haulride_io::write_atomic(a.out.join("sweep.csv"), to_csv(&cells).as_bytes())?;
+    haulride_io::write_atomic(a.out.join("sweep.csv"), to_csv(cells).as_bytes())?;
     haulride_io::write_json(a.out.join("sweep.json"), &report)?;
-    let svg = heat_map(&spec, &cells).to_svg().map_err(Error::Plot)?;
+    let svg = heat_map(cells).to_svg().map_err(Error::Plot)?;
     haulride_io::write_atomic(a.out.join("sweep.svg"), svg.as_bytes())?;
     if a.json {
         return print_json(&report);
@@ -211,75 +202,6 @@ pub fn run(a: Args) -> Result<()> {
         spec.duration_s,
         a.out.display()
     );
-    out!("{}", hours_table(&spec, &cells));
+    out!("{}", hours_table(cells));
     Ok(())
-}
-
-/// Daily hours to the lower bound of the caution zone, one panel per
-/// design and load: rows road level, columns speed.
-fn heat_map(spec: &SweepSpec, cells: &[Cell]) -> HeatMap {
-    let mut panels = Vec::new();
-    let per_panel = spec.levels.len() * spec.speeds_kmh.len();
-    for (k, chunk) in cells.chunks(per_panel).enumerate() {
-        let d = &spec.designs[k / spec.loads.len()];
-        let load = spec.loads[k % spec.loads.len()];
-        panels.push(HeatPanel {
-            title: format!("design {}, {}", d.name, load),
-            rows: spec.levels.iter().map(|l| l.label()).collect(),
-            columns: spec
-                .speeds_kmh
-                .iter()
-                .map(|v| format!("{v} km/h"))
-                .collect(),
-            values: chunk
-                .chunks(spec.speeds_kmh.len())
-                .map(|r| r.iter().map(|c| c.hours_to_hgcz_lower).collect())
-                .collect(),
-        });
-    }
-    HeatMap {
-        title: "Daily hours before the ISO 2631-1 health guidance caution zone (lower bound)"
-            .into(),
-        x_title: "speed".into(),
-        y_title: "road level".into(),
-        value_title: "hours".into(),
-        panels,
-        panels_per_row: spec.loads.len().max(1),
-        range: (0.1, 24.0),
-        log: true,
-        decimals: 2,
-    }
-}
-
-/// The hours to the lower / upper bound as a text table per design and load.
-pub fn hours_table(spec: &SweepSpec, cells: &[Cell]) -> String {
-    let mut s = String::new();
-    let per_panel = spec.levels.len() * spec.speeds_kmh.len();
-    for (k, chunk) in cells.chunks(per_panel).enumerate() {
-        let d = &spec.designs[k / spec.loads.len()];
-        let load = spec.loads[k % spec.loads.len()];
-        s.push_str(&format!(
-            "\ndesign {}, {load}: hours to the caution zone, lower / upper bound\n",
-            d.name
-        ));
-        s.push_str(&format!("  {:<14}", "road"));
-        for v in &spec.speeds_kmh {
-            s.push_str(&format!("{:>14}", format!("{v} km/h")));
-        }
-        s.push('\n');
-        for row in chunk.chunks(spec.speeds_kmh.len()) {
-            s.push_str(&format!("  {:<14}", row[0].road));
-            for c in row {
-                s.push_str(&format!(
-                    "{:>14}",
-                    format!(
-                        "{:.2} / {:.1}",
-                        c.hours_to_hgcz_lower, c.hours_to_hgcz_upper
-                    )
-                ));
-            }
-            s.push('\n');
-        }
-    }
-    s
 }

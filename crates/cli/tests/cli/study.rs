@@ -71,7 +71,7 @@ fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
 }
 
 /// Each figure and the texts its axes must carry.
-const FIGURES: [(&str, &[&str]); 9] = [
+const FIGURES: [(&str, &[&str]); 10] = [
     (
         "road_profiles",
         &["Time [s]", "Road height [mm]", "left track"],
@@ -140,6 +140,19 @@ const FIGURES: [(&str, &[&str]); 9] = [
             "Oil force [kN]",
         ],
     ),
+    (
+        "exposure_map",
+        &[
+            "speed",
+            "road level",
+            "hours",
+            "design R, empty",
+            "design O, loaded",
+            "class C",
+            "class F",
+            "40 km/h",
+        ],
+    ),
 ];
 
 /// Decimals of Table 4's rows (as keypoints.md writes them).
@@ -188,6 +201,8 @@ fn quick_study_end_to_end_and_report_rebuild() {
         "optimize/keypoints.md",
         "optimize/run.json",
         "optimize/checkpoint.json",
+        "exposure/sweep.json",
+        "exposure/sweep.csv",
     ] {
         let p = dir.join(f);
         assert!(
@@ -281,6 +296,8 @@ fn quick_study_end_to_end_and_report_rebuild() {
         .iter()
         .all(|r| r[7].contains("caution zone") && r[8].contains("caution zone")));
 
+    exposure_map_matches_its_sweep(&html, &dir);
+
     // `report --from` rebuilds the same report and figures.
     let svg_before = read(&dir.join("figures/pareto_front.svg"));
     std::fs::remove_file(&report_path).unwrap();
@@ -306,6 +323,119 @@ fn quick_study_end_to_end_and_report_rebuild() {
     // No front figures and no held-out figure (no key points).
     assert_eq!(html.matches("<figure").count(), FIGURES.len() - 3);
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The HTML text of a statement as the report escapes it.
+fn html_text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&#39;")
+}
+
+/// The report's exposure map against `exposure/sweep.json`: the default
+/// grid for R and the study's own O, the table cell by cell, and the 8 h
+/// and 12 h statements recomputed from the cells; one cell against
+/// `haulride sweep` itself.
+fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
+    assert!(html.contains("<h2>Exposure map</h2>"), "the section exists");
+    let x = json(&dir.join("exposure/sweep.json"));
+    assert_eq!(x["seeds"], serde_json::json!([1, 2, 3]));
+    assert_eq!(x["duration_s"], 60.0);
+    let cells = x["cells"].as_array().unwrap();
+    let (classes, speeds) = (["C", "D", "E", "F"], [10.0, 20.0, 30.0, 40.0]);
+    assert_eq!(cells.len(), 2 * 2 * 4 * 4, "R and O, empty and loaded");
+    let cell = |d: &str, load: &str, class: &str, v: f64| {
+        cells
+            .iter()
+            .find(|c| {
+                c["design"] == d
+                    && c["load"] == load
+                    && c["road"] == format!("class {class}")
+                    && c["speed_kmh"] == v
+            })
+            .unwrap_or_else(|| panic!("cell {d} {load} {class} {v}"))
+    };
+    let hours = |c: &serde_json::Value| c["hours_to_hgcz_lower"].as_f64().unwrap();
+
+    // The table: one row per design, load and class, one column per speed.
+    let rows = table_rows(html, "Exposure map");
+    assert_eq!(rows.len(), 16);
+    let mut i = 0;
+    for d in ["R", "O"] {
+        for load in ["empty", "loaded"] {
+            for class in classes {
+                let row = &rows[i];
+                i += 1;
+                assert_eq!(row[..3], [d, load, &format!("class {class}")]);
+                for (j, v) in speeds.iter().enumerate() {
+                    assert_eq!(
+                        row[3 + j],
+                        format!("{:.2}", hours(cell(d, load, class, *v)))
+                    );
+                }
+            }
+        }
+    }
+
+    // The statements: recomputed from the cells.
+    for shift in [8.0, 12.0] {
+        for d in ["R", "O"] {
+            for load in ["empty", "loaded"] {
+                let fits: Vec<String> = classes
+                    .iter()
+                    .filter_map(|class| {
+                        let v: Vec<String> = speeds
+                            .iter()
+                            .filter(|&&v| hours(cell(d, load, class, v)) >= shift)
+                            .map(|v| v.to_string())
+                            .collect();
+                        (!v.is_empty()).then(|| format!("class {class} at {} km/h", v.join(", ")))
+                    })
+                    .collect();
+                let where_ = if fits.is_empty() {
+                    "on no road level and speed of the map".to_string()
+                } else {
+                    format!("on {}", fits.join("; "))
+                };
+                let sentence = format!(
+                    "Design {d}, {load}: an {shift} h shift stays below the caution zone {where_}."
+                )
+                .replace("an 12", "a 12");
+                assert!(
+                    html.contains(&html_text(&sentence)),
+                    "the report states {sentence:?}"
+                );
+            }
+        }
+    }
+    // Class C at 10 km/h holds a longer shift than class F at 40 km/h.
+    assert!(hours(cell("R", "empty", "C", 10.0)) > hours(cell("R", "empty", "F", 40.0)));
+
+    // The study's O is its own key point: `haulride sweep` with the
+    // study's keypoints gives the same cell.
+    let kp = dir.join("optimize/keypoints.json");
+    let (code, out, err) = haulride(&[
+        "sweep",
+        "--keypoints",
+        kp.to_str().unwrap(),
+        "--designs",
+        "O",
+        "--classes",
+        "D",
+        "--speeds-kmh",
+        "20",
+        "--loads",
+        "loaded",
+        "--out",
+        dir.join("sweep-check").to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let one: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(&one["cells"][0], cell("O", "loaded", "D", 20.0));
+    std::fs::remove_dir_all(dir.join("sweep-check")).unwrap();
 }
 
 #[test]

@@ -22,12 +22,14 @@
 //! `a_wf^2`. Cells run in parallel (rayon); each cell's result depends only
 //! on its inputs, so the output is the same for any thread count.
 
+pub mod map;
 pub mod seat;
 
+pub use map::{heat_map, hours_table, shift_fits, ShiftFit, SweepReport};
 pub use seat::SeatAxes;
 
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::comfort::{motion_sickness, ExposureSettings};
 use crate::error::{Error, Result};
@@ -210,7 +212,7 @@ pub struct CellSpec {
 }
 
 /// The exposure of one cell (the JSON `cells` entries and CSV rows).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Cell {
     /// Road level as asked (`class D`, `IRI 6`, `G_d 2000e-6`).
     pub road: String,
@@ -236,10 +238,18 @@ pub struct Cell {
     pub dominant_axis: String,
     /// `k a_w` of the dominant axis (m/s^2).
     pub k_a_w_mps2: f64,
-    /// Daily hours before `k a_w` reaches the caution zone's lower bound.
+    /// Daily hours before `k a_w` reaches the caution zone's lower bound
+    /// (infinite, `null` in JSON, for a still seat).
+    #[serde(deserialize_with = "hours")]
     pub hours_to_hgcz_lower: f64,
     /// Daily hours before `k a_w` reaches the caution zone's upper bound.
+    #[serde(deserialize_with = "hours")]
     pub hours_to_hgcz_upper: f64,
+}
+
+/// Hours read back from JSON, where an infinite value was written `null`.
+fn hours<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
 }
 
 /// The metrics of one seed, to be combined into a cell.

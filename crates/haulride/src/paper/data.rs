@@ -32,6 +32,13 @@ pub mod files {
     pub const STRUTS: &str = "struts.json";
     /// Whole-body vibration ([`super::WbvRow`] list).
     pub const WBV: &str = "wbv.json";
+    /// The exposure map's directory (the outputs of `haulride sweep`).
+    pub const EXPOSURE_DIR: &str = "exposure";
+    /// The exposure map's cells under [`EXPOSURE_DIR`]
+    /// ([`crate::exposure::SweepReport`]).
+    pub const SWEEP_JSON: &str = "sweep.json";
+    /// The same cells as CSV under [`EXPOSURE_DIR`].
+    pub const SWEEP_CSV: &str = "sweep.csv";
     /// The optimiser's directory (the outputs of `haulride optimize`).
     pub const OPTIMIZE_DIR: &str = "optimize";
     /// The figures' directory.
@@ -49,6 +56,9 @@ pub struct StageTimes {
     pub optimisation_s: f64,
     /// R and O runs, strut characteristics, whole-body vibration.
     pub designs_s: f64,
+    /// The exposure map (absent in studies made before it: 0).
+    #[serde(default)]
+    pub exposure_s: f64,
     /// All of them.
     pub total_s: f64,
 }
@@ -292,6 +302,9 @@ pub struct StudyData {
     pub struts: StrutCurves,
     /// Whole-body vibration.
     pub wbv: Vec<WbvRow>,
+    /// The exposure map (`exposure/sweep.json`; absent in studies made
+    /// before it).
+    pub exposure: Option<crate::exposure::SweepReport>,
 }
 
 /// Writes `value` as compact JSON (for the long time histories; the

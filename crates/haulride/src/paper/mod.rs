@@ -1,7 +1,8 @@
 //! The report, last link of the chain: the paper's whole study in one
 //! call. The validation (Table 3, Figures 2 and 3), the optimisation
 //! (Figure 4, Table 4), R against O (Figure 5), strut characteristics and
-//! whole-body vibration, saved as data files and drawn into one
+//! whole-body vibration, the driver's exposure map by road class and speed
+//! ([`crate::exposure`]), saved as data files and drawn into one
 //! self-contained `report.html` (scenarios: docs/model.md Section 8).
 //!
 //! * [`pipeline`] runs the stages ([`run_study`]), reusing the optimiser's
@@ -26,6 +27,7 @@
 //! design_series.json      R and O time histories
 //! struts.json             strut characteristics of R and O
 //! wbv.json                whole-body vibration of R and O
+//! exposure/               sweep.json, sweep.csv: the default exposure map of R and O
 //! figures/*.svg (.png)    the figures
 //! report.html             the report
 //! ```

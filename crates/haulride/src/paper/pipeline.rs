@@ -10,6 +10,7 @@ use super::report::{build_report, ReportFiles};
 use super::validation::{validate, ValidationScenario};
 use crate::comfort::{ExposureSettings, Weighting};
 use crate::error::{Error, Result};
+use crate::exposure::{sweep, to_csv, SweepDesign, SweepReport, SweepSpec};
 use crate::input::design::Design;
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
@@ -119,6 +120,8 @@ pub enum Stage {
     Optimisation,
     /// R and O through the scenario, strut characteristics, WBV.
     Designs,
+    /// The exposure map: the default sweep of R and O.
+    Exposure,
     /// Figures and report.
     Report,
 }
@@ -130,6 +133,7 @@ impl Stage {
             Stage::Validation => "validation (Table 3)",
             Stage::Optimisation => "optimisation",
             Stage::Designs => "R and O runs",
+            Stage::Exposure => "exposure map (road class x speed x load)",
             Stage::Report => "figures and report",
         }
     }
@@ -218,6 +222,7 @@ pub fn run_study(
     remove_if_present(&dir.join(files::META))?;
     remove_if_present(&opt_dir.join("keypoints.json"))?;
     remove_if_present(&opt_dir.join("keypoints.md"))?;
+    remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON))?;
 
     observer.stage(Stage::Validation);
     let t = Instant::now();
@@ -265,6 +270,16 @@ pub fn run_study(
     run_designs(evaluator, &points, dir)?;
     let designs_s = t.elapsed().as_secs_f64();
 
+    observer.stage(Stage::Exposure);
+    let t = Instant::now();
+    let truck_label = if settings.resume {
+        truck.name.clone()
+    } else {
+        settings.truck_source.clone()
+    };
+    run_exposure(truck, &truck_label, &points, dir)?;
+    let exposure_s = t.elapsed().as_secs_f64();
+
     let meta = StudyMeta {
         haulride_version: env!("CARGO_PKG_VERSION").to_string(),
         truck: truck.name.clone(),
@@ -286,7 +301,8 @@ pub fn run_study(
             validation_s,
             optimisation_s,
             designs_s,
-            total_s: validation_s + optimisation_s + designs_s,
+            exposure_s,
+            total_s: validation_s + optimisation_s + designs_s + exposure_s,
         },
     };
     write_json(dir.join(files::META), &meta)?;
@@ -471,6 +487,41 @@ fn run_designs(evaluator: &Evaluator, points: &[(&str, [f64; 8])], dir: &Path) -
     write_compact_json(&dir.join(files::DESIGN_SERIES), &designs)?;
     write_compact_json(&dir.join(files::STRUTS), &struts)?;
     Ok(write_json(dir.join(files::WBV), &wbv)?)
+}
+
+/// The exposure map: [`SweepSpec::default_grid`] (classes C to F, 10 to
+/// 40 km/h, empty and loaded, seeds 1-3 of 60 s) for the key designs
+/// (R, and the study's own O when the front has one), written as
+/// `exposure/sweep.json` and `exposure/sweep.csv` exactly as
+/// `haulride sweep --keypoints optimize/keypoints.json` writes them.
+fn run_exposure(
+    truck: &TruckSpec,
+    truck_label: &str,
+    points: &[(&str, [f64; 8])],
+    dir: &Path,
+) -> Result<()> {
+    let designs = points
+        .iter()
+        .map(|&(name, x)| {
+            Ok(SweepDesign {
+                name: name.to_string(),
+                truck: Design::from_vector(&x).apply(truck, &format!("design {name}"))?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let spec = SweepSpec::default_grid(designs);
+    let cells = sweep(&spec, &|| {})?;
+    let out = dir.join(files::EXPOSURE_DIR);
+    haulride_io::write_atomic(out.join(files::SWEEP_CSV), to_csv(&cells).as_bytes())?;
+    let report = SweepReport {
+        haulride_version: env!("CARGO_PKG_VERSION").to_string(),
+        truck: truck_label.to_string(),
+        seeds: spec.seeds.clone(),
+        duration_s: spec.duration_s,
+        exposure_h: spec.exposure.daily_exposure_h,
+        cells,
+    };
+    Ok(write_json(out.join(files::SWEEP_JSON), &report)?)
 }
 
 /// Stroke velocity range of the oil-force curves (m/s).

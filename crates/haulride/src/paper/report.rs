@@ -35,7 +35,7 @@ pub struct ReportFiles {
 
 /// Stems of every figure file, in report order (the two Pareto figures
 /// need a non-empty front; the others are always drawn).
-pub const FIGURE_STEMS: [&str; 9] = [
+pub const FIGURE_STEMS: [&str; 10] = [
     "road_profiles",
     "road_psd",
     "gas_pressure",
@@ -45,7 +45,14 @@ pub const FIGURE_STEMS: [&str; 9] = [
     super::robust::HOLDOUT_STEM,
     "r_vs_o",
     "strut_characteristics",
+    EXPOSURE_STEM,
 ];
+
+/// Stem of the exposure map's heat map.
+pub const EXPOSURE_STEM: &str = "exposure_map";
+
+/// The shifts the exposure map's statements are about (h).
+pub const SHIFTS_H: [f64; 2] = [8.0, 12.0];
 
 /// Draws every figure of the report.
 pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
@@ -149,6 +156,22 @@ pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
                 .into(),
         });
     }
+    if let Some(x) = &data.exposure {
+        out.push(StudyFigure {
+            stem: EXPOSURE_STEM,
+            svg: crate::exposure::heat_map(&x.cells)
+                .to_svg()
+                .map_err(report_err)?,
+            caption: format!(
+                "Daily hours before the seat vibration reaches the lower bound of the ISO \
+                 2631-1 health guidance caution zone (Annex B, Eq. (B.1), dominant axis k·a_w), \
+                 by road class and speed, one panel per design and load ({} road seeds of {:.0} \
+                 s per cell, constant speed): green holds a long shift, red not even one hour.",
+                x.seeds.len(),
+                x.duration_s
+            ),
+        });
+    }
     Ok(out)
 }
 
@@ -240,12 +263,14 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         .meta(
             "Wall time",
             &format!(
-                "{} in all on {} threads: validation {}, optimisation {}, R and O runs {}",
+                "{} in all on {} threads: validation {}, optimisation {}, R and O runs {}, \
+                 exposure map {}",
                 secs(m.wall.total_s),
                 m.threads,
                 secs(m.wall.validation_s),
                 secs(m.wall.optimisation_s),
-                secs(m.wall.designs_s)
+                secs(m.wall.designs_s),
+                secs(m.wall.exposure_s)
             ),
         );
 
@@ -345,6 +370,11 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
     );
     s.table(wbv_table(data)?);
 
+    if let Some(x) = &data.exposure {
+        let s = r.section("Exposure map");
+        exposure_section(s, x, figs)?;
+    }
+
     let s = r.section("Files");
     s.paragraph("Everything above is rebuilt from these files by `haulride report --from DIR`:");
     s.list(&[
@@ -366,9 +396,100 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
             files::STRUTS,
             files::WBV
         ),
+        format!(
+            "{}/{}, {}: the exposure map's cells (the outputs of `haulride sweep`)",
+            files::EXPOSURE_DIR,
+            files::SWEEP_JSON,
+            files::SWEEP_CSV
+        ),
         format!("{}/: the figures as SVG", files::FIGURES_DIR),
     ]);
     Ok(r.to_html())
+}
+
+/// The exposure map: what was run, the heat map, the hours table and which
+/// road class and speed keep each of [`SHIFTS_H`] below the caution zone.
+fn exposure_section(
+    s: &mut Section,
+    x: &crate::exposure::SweepReport,
+    figs: &[StudyFigure],
+) -> Result<()> {
+    let designs = {
+        let mut d: Vec<&str> = vec![];
+        for c in &x.cells {
+            if !d.contains(&c.design.as_str()) {
+                d.push(&c.design);
+            }
+        }
+        d.join(" and ")
+    };
+    s.paragraph(&format!(
+        "How many hours a day can a driver spend on a road of each ISO 8608 class at each speed \
+         before the seat vibration enters the ISO 2631-1 health guidance caution zone? Each cell \
+         drives design {designs} at constant speed over {} road realisations (seeds {}) of {:.0} \
+         s, records the seat's three axes (Wd, Wd, Wk; k = 1.4, 1.4, 1) and carries the \
+         dominant axis's k·a_w to the daily exposure at which it meets the zone's lower bound \
+         (0.47 m/s² at 8 h, Eq. (B.1)): T = 8 h × (0.47 / k·a_w)². The same numbers come from \
+         `haulride sweep --keypoints optimize/keypoints.json`.",
+        x.seeds.len(),
+        x.seeds
+            .iter()
+            .map(|v| v.to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+        x.duration_s
+    ));
+    add_figure(s, figs, EXPOSURE_STEM)?;
+    s.table(exposure_table(&x.cells)?);
+    let mut items = vec![];
+    for shift in SHIFTS_H {
+        for f in crate::exposure::shift_fits(&x.cells, shift) {
+            items.push(f.sentence());
+        }
+    }
+    s.paragraph(
+        "Which combinations keep a shift below the caution zone (hours to its lower bound at \
+         least the shift's length):",
+    );
+    s.list(&items);
+    Ok(())
+}
+
+/// Hours to the caution zone's lower bound as the report prints them.
+pub fn hours_text(h: f64) -> String {
+    if h.is_infinite() {
+        "never".to_string()
+    } else {
+        format!("{h:.2}")
+    }
+}
+
+/// The exposure map's table: one row per design, load and road level, one
+/// column per speed.
+fn exposure_table(cells: &[crate::exposure::Cell]) -> Result<haulride_plot::Table> {
+    let panels = crate::exposure::map::panels(cells);
+    let speeds = panels
+        .first()
+        .map(|p| p.speeds_kmh.clone())
+        .unwrap_or_default();
+    let mut header = vec!["Design".to_string(), "Load".into(), "Road".into()];
+    header.extend(
+        speeds
+            .iter()
+            .map(|&v| format!("{} [h]", crate::exposure::map::speed_label(v))),
+    );
+    let mut t = haulride_plot::Table::new(&header).caption(
+        "Exposure map: daily hours before the ISO 2631-1 health guidance caution zone's lower \
+         bound, by design, load, road class and speed.",
+    );
+    for p in &panels {
+        for (road, row) in p.roads.iter().zip(&p.cells) {
+            let mut r = vec![p.design.to_string(), p.load.to_string(), road.to_string()];
+            r.extend(row.iter().map(|c| hours_text(c.hours_to_hgcz_lower)));
+            t.row(&r).map_err(report_err)?;
+        }
+    }
+    Ok(t)
 }
 
 /// Draws the figures into `dir/figures/` (SVG, and PNG when `png`) and

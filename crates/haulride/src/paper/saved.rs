@@ -140,6 +140,7 @@ impl StudyData {
         }
         let opt = dir.join(files::OPTIMIZE_DIR);
         let kp = opt.join("keypoints.json");
+        let sweep = dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON);
         Ok(StudyData {
             meta: read_json(&meta_path)?,
             validation: read_json(&dir.join(files::VALIDATION))?,
@@ -156,6 +157,11 @@ impl StudyData {
             designs: read_json(&dir.join(files::DESIGN_SERIES))?,
             struts: read_json(&dir.join(files::STRUTS))?,
             wbv: read_json(&dir.join(files::WBV))?,
+            exposure: if sweep.exists() {
+                Some(read_json(&sweep)?)
+            } else {
+                None
+            },
         })
     }
 }
