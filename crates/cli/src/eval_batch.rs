@@ -43,7 +43,8 @@ pub struct Args {
     /// for several).
     #[arg(long, value_name = "MM")]
     stroke_margin_mm: Option<f64>,
-    /// Objective 1: `unweighted` (the paper's) or `weighted` (ISO 2631-1 Wk at the seat).
+    /// Objective 1: `unweighted` (the paper's), `weighted` (ISO 2631-1 Wk
+    /// at the seat) or `a_v` (ISO 2631-1 three-axis vector sum at the seat).
     #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
     cabin_objective: CabinChoice,
     /// Worker threads (default: all cores).

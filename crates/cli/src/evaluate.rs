@@ -21,7 +21,8 @@ pub struct Args {
     /// Seed of the road realisation (as `optimize --road-seed`).
     #[arg(long, default_value_t = 1)]
     road_seed: u64,
-    /// Objective 1: `unweighted` (the paper's) or `weighted` (ISO 2631-1 Wk at the seat).
+    /// Objective 1: `unweighted` (the paper's), `weighted` (ISO 2631-1 Wk
+    /// at the seat) or `a_v` (ISO 2631-1 three-axis vector sum at the seat).
     #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
     cabin_objective: CabinChoice,
     /// Run the design on many roads (a count N, a range A-B or a list

@@ -51,7 +51,9 @@ pub struct Args {
     #[arg(long, default_value_t = 1)]
     road_seed: u64,
     /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
-    /// paper's), or `weighted`: ISO 2631-1 Wk a_w at the driver seat.
+    /// paper's), `weighted`: ISO 2631-1 Wk a_w at the driver seat, or `a_v`:
+    /// the ISO 2631-1 three-axis vector sum at the driver seat (Wd, Wd, Wk;
+    /// k = 1.4, 1.4, 1).
     #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
     cabin_objective: CabinChoice,
     #[command(flatten)]

@@ -33,6 +33,10 @@ pub enum CabinChoice {
     Unweighted,
     /// ISO 2631-1 Wk-weighted RMS a_w at the driver seat.
     Weighted,
+    /// ISO 2631-1 three-axis vector sum a_v at the driver seat (Wd, Wd,
+    /// Wk; k = 1.4, 1.4, 1).
+    #[value(name = "a_v")]
+    AV,
 }
 
 impl From<CabinChoice> for CabinObjective {
@@ -40,6 +44,7 @@ impl From<CabinChoice> for CabinObjective {
         match c {
             CabinChoice::Unweighted => CabinObjective::Unweighted,
             CabinChoice::Weighted => CabinObjective::Weighted,
+            CabinChoice::AV => CabinObjective::AV,
         }
     }
 }

@@ -165,10 +165,7 @@ impl Study {
         let ctx: StudyContext = serde_json::from_value(ctx_value)
             .map_err(|e| value_err(format!("the checkpoint's context is unreadable: {e}")))?;
         let seeds = seeds.unwrap_or(vec![ctx.scenario.road_seed]);
-        let cabin = match ctx.scenario.cabin_objective {
-            haulride::suspension::CabinObjective::Unweighted => "unweighted",
-            haulride::suspension::CabinObjective::Weighted => "weighted",
-        };
+        let cabin = ctx.scenario.cabin_objective.name();
         let truck = TruckSource::Text(ctx.truck_toml, "checkpoint truck".into());
         Study::new(truck, seeds, aggregate, cabin)
     }
@@ -202,10 +199,7 @@ impl Study {
         d.set_item("road_seeds", self.seeds.clone())?;
         d.set_item("aggregate", &self.aggregate.0)?;
         d.set_item("cvar_alpha", self.aggregate.1)?;
-        let cabin = match self.study.problem.evaluator.scenario.cabin_objective {
-            haulride::suspension::CabinObjective::Unweighted => "unweighted",
-            haulride::suspension::CabinObjective::Weighted => "weighted",
-        };
+        let cabin = self.study.problem.evaluator.scenario.cabin_objective.name();
         d.set_item("cabin_objective", cabin)?;
         Ok(d)
     }

@@ -21,7 +21,7 @@ pub(crate) fn manoeuvres(text: &str) -> PyResult<Manoeuvres> {
         .map_err(|e| value_err(format!("manoeuvres = {text:?} {e}")))
 }
 
-/// `cabin_objective`: `"unweighted"` or `"weighted"`.
+/// `cabin_objective`: `"unweighted"`, `"weighted"` or `"a_v"`.
 pub(crate) fn cabin_objective(text: &str) -> PyResult<CabinObjective> {
     text.parse()
         .map_err(|e| value_err(format!("cabin_objective = {text:?} {e}")))

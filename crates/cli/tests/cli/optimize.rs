@@ -172,3 +172,48 @@ fn test_problems_write_generic_columns_and_igd() {
     assert!(err.contains("/no/such/dir/checkpoint.json"), "{err}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `--cabin-objective a_v`: objective 1 is the three-axis seat vector sum,
+/// for the optimiser and `evaluate` alike, and the checkpoint keeps it.
+#[test]
+fn optimize_with_the_a_v_cabin_objective() {
+    let dir = temp_dir("a-v");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--pop",
+        "8",
+        "--gens",
+        "2",
+        "--cabin-objective",
+        "a_v",
+        "--out",
+        d,
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let k: serde_json::Value = serde_json::from_str(&read(&dir.join("keypoints.json"))).unwrap();
+    let md = read(&dir.join("keypoints.md"));
+    assert!(md.contains("`--cabin-objective a_v`"), "{md}");
+    let cp: serde_json::Value = serde_json::from_str(&read(&dir.join("checkpoint.json"))).unwrap();
+    assert_eq!(cp["context"]["scenario"]["cabin_objective"], "a_v");
+    let evaluate = |objective: &str| -> serde_json::Value {
+        let (code, out, err) = haulride(&["evaluate", "--cabin-objective", objective, "--json"]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let a_v = evaluate("a_v");
+    assert_eq!(a_v["cabin_accel_rms_mps2"], k["R"]["cabin_accel_rms_mps2"]);
+    // The seat's Wk-weighted vertical axis alone is less than a_v.
+    let wk = evaluate("weighted");
+    assert!(
+        a_v["cabin_accel_rms_mps2"].as_f64().unwrap()
+            > wk["cabin_accel_rms_mps2"].as_f64().unwrap()
+    );
+    // Roll and pitch do not depend on objective 1's definition.
+    assert_eq!(a_v["chassis_roll_rms_deg"], wk["chassis_roll_rms_deg"]);
+    let (code, _, err) = haulride(&["evaluate", "--cabin-objective", "vector"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("a_v"), "{err}");
+    let _ = std::fs::remove_dir_all(dir);
+}

@@ -22,7 +22,7 @@ pub mod validity;
 mod wbv;
 
 pub use recorder::{Recorder, TimeSeries};
-pub use stats::{LaneStats, SeatWeighting, Statistics};
+pub use stats::{AxisSums, LaneStats, SeatAxesSums, SeatWeighting, Statistics};
 pub use summary::{StrutSummary, Summary, TyreSummary};
 pub use validity::Validity;
 pub use wbv::{CabinWbv, MeasurementPoint};

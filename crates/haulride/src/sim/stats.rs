@@ -3,10 +3,12 @@
 //! One accumulator, [`LaneStats`], generic over the lane type: one run
 //! (`f64`, every figure) or the optimisation's lanes (the figures of the
 //! objectives only), with the streaming ISO 2631-1 seat filter
-//! [`SeatWeighting`].
+//! [`SeatWeighting`] (the vertical axis, or all three seat axes for the
+//! vector sum `a_v`, [`SeatAxesSums`]).
 
-use super::rk4::{LaneObserver, LaneStep};
+use super::rk4::{LaneObserver, LaneStep, StageInput};
 use crate::comfort::WeightingFilter;
+use crate::exposure::seat::G;
 use crate::lanes::{Lanes, MAX_LANES};
 use crate::model::{N_DOF, N_STATE};
 
@@ -26,6 +28,9 @@ pub struct Statistics {
     /// Integral of the squared ISO 2631-1 weighted seat acceleration, when
     /// the run had a [`SeatWeighting`]; zero otherwise.
     pub int_seat_weighted2: f64,
+    /// The sums of the three seat axes' weighted accelerations, when the
+    /// run had a three-axis [`SeatWeighting`] ([`SeatWeighting::three_axis`]).
+    pub seat_axes: Option<SeatAxesSums>,
     /// Integral of `(q_i - q_i,static)^2` for every DOF.
     pub int_dq2: [f64; N_DOF],
     /// Integral of the squared gas pressure per strut (Pa^2 s).
@@ -56,6 +61,7 @@ impl Statistics {
             int_cabin_acc2: 0.0,
             int_seat_acc2: 0.0,
             int_seat_weighted2: 0.0,
+            seat_axes: None,
             int_dq2: [0.0; N_DOF],
             int_p2: [0.0; 4],
             stroke_min: [f64::INFINITY; 4],
@@ -89,32 +95,79 @@ impl Statistics {
     }
 }
 
+/// The sums of one seat axis from which its weighted r.m.s. follows as the
+/// offline chain computes it ([`crate::comfort::evaluate`]: the record's
+/// mean removed, then weighted from rest, then the r.m.s. over the
+/// samples).
+///
+/// The filter is linear and starts at rest, so weighting `x - m` gives
+/// `y_i - m s_i`, with `y` the weighted `x` and `s` the filter's step
+/// response; hence `sum (y_i - m s_i)^2 = sum y^2 - 2 m sum y s + m^2
+/// sum s^2` with `m = sum x / n`, all four sums taken on the fly.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AxisSums {
+    /// `sum x_i` of the unweighted acceleration (m/s^2).
+    pub sum_x: f64,
+    /// `sum y_i^2` of the weighted acceleration (m^2/s^4).
+    pub sum_y2: f64,
+    /// `sum y_i s_i`.
+    pub sum_ys: f64,
+    /// `sum s_i^2`.
+    pub sum_s2: f64,
+}
+
+/// The three seat axes of a run (fore-aft, lateral, vertical; weighted
+/// `Wd`, `Wd`, `Wk`) as [`AxisSums`] over every step point, the signals of
+/// `exposure::SeatAxes` (docs/model.md Section 9).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SeatAxesSums {
+    /// Number of samples (step points).
+    pub samples: usize,
+    /// `x`, `y`, `z`.
+    pub axes: [AxisSums; 3],
+}
+
+impl SeatAxesSums {
+    /// `sum_i (y_i - m s_i)^2` per axis: the squared weighted acceleration
+    /// of the mean-removed record, summed (never below 0).
+    pub fn sum_centred2(&self) -> [f64; 3] {
+        let n = self.samples.max(1) as f64;
+        self.axes.map(|a| {
+            let m = a.sum_x / n;
+            (a.sum_y2 - 2.0 * m * a.sum_ys + m * m * a.sum_s2).max(0.0)
+        })
+    }
+
+    /// Weighted r.m.s. `a_w` per axis (m/s^2).
+    pub fn a_w(&self) -> [f64; 3] {
+        let n = self.samples.max(1) as f64;
+        self.sum_centred2().map(|v| (v / n).sqrt())
+    }
+
+    /// Vector sum `a_v = (sum_i k_i^2 a_wi^2)^(1/2)` (ISO 2631-1:1997,
+    /// 8.2.3).
+    pub fn a_v(&self, k: [f64; 3]) -> f64 {
+        crate::comfort::triaxial::vector_sum(k, self.a_w())
+    }
+}
+
 /// Most sections a [`SeatWeighting`] holds.
 pub const MAX_SECTIONS: usize = 6;
 
-/// An ISO 2631-1 weighting filter ([`WeightingFilter`]) run on the fly on
-/// the seat acceleration at every step (docs/model.md Section 9), lane by lane,
-/// with the arithmetic of [`WeightingFilter::process`]: the gain, then the
-/// biquads in transposed direct form II.
+/// The biquad coefficients of one weighting filter.
 #[derive(Clone, Debug, PartialEq)]
-pub struct SeatWeighting {
+struct Biquads {
     gain: f64,
     sections: usize,
     b: [[f64; 3]; MAX_SECTIONS],
     a: [[f64; 2]; MAX_SECTIONS],
 }
 
-impl SeatWeighting {
-    /// The coefficients of `filter` (its state is not used: every lane
-    /// starts at rest).
-    ///
-    /// # Panics
-    ///
-    /// If the filter has more than [`MAX_SECTIONS`] sections.
-    pub fn new(filter: &WeightingFilter) -> SeatWeighting {
+impl Biquads {
+    fn new(filter: &WeightingFilter) -> Biquads {
         let sec = filter.sections();
         assert!(sec.len() <= MAX_SECTIONS, "{} filter sections", sec.len());
-        let mut w = SeatWeighting {
+        let mut w = Biquads {
             gain: filter.gain(),
             sections: sec.len(),
             b: [[0.0; 3]; MAX_SECTIONS],
@@ -128,6 +181,61 @@ impl SeatWeighting {
     }
 }
 
+/// The horizontal axes of a three-axis [`SeatWeighting`].
+#[derive(Clone, Debug, PartialEq)]
+struct Horizontal {
+    /// `Wd`, for `x` and `y`.
+    wd: Biquads,
+    /// Seat height above the cabin CG (m).
+    seat_z_m: f64,
+}
+
+/// An ISO 2631-1 weighting filter ([`WeightingFilter`]) run on the fly on
+/// the seat acceleration at every step (docs/model.md Section 9), lane by lane,
+/// with the arithmetic of [`WeightingFilter::process`]: the gain, then the
+/// biquads in transposed direct form II. Made with
+/// [`SeatWeighting::three_axis`], it also weights the fore-aft and lateral
+/// seat accelerations and keeps the sums of all three axes
+/// ([`Statistics::seat_axes`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeatWeighting {
+    z: Biquads,
+    horizontal: Option<Horizontal>,
+}
+
+impl SeatWeighting {
+    /// The coefficients of `filter` (its state is not used: every lane
+    /// starts at rest), on the vertical seat acceleration.
+    ///
+    /// # Panics
+    ///
+    /// If the filter has more than [`MAX_SECTIONS`] sections.
+    pub fn new(filter: &WeightingFilter) -> SeatWeighting {
+        SeatWeighting {
+            z: Biquads::new(filter),
+            horizontal: None,
+        }
+    }
+
+    /// All three seat axes of a seat `seat_z_m` above the cabin CG:
+    /// `wd` (ISO 2631-1 `Wd`) on the fore-aft and lateral accelerations,
+    /// `wk` (`Wk`) on the vertical, the signals of `exposure::SeatAxes`.
+    /// The vertical axis also gives [`Statistics::int_seat_weighted2`].
+    ///
+    /// # Panics
+    ///
+    /// If a filter has more than [`MAX_SECTIONS`] sections.
+    pub fn three_axis(wd: &WeightingFilter, wk: &WeightingFilter, seat_z_m: f64) -> SeatWeighting {
+        SeatWeighting {
+            z: Biquads::new(wk),
+            horizontal: Some(Horizontal {
+                wd: Biquads::new(wd),
+                seat_z_m,
+            }),
+        }
+    }
+}
+
 /// The state of a [`SeatWeighting`] in every lane.
 struct SeatFilterLanes<V> {
     s1: [V; MAX_SECTIONS],
@@ -135,9 +243,17 @@ struct SeatFilterLanes<V> {
 }
 
 impl<V: Lanes> SeatFilterLanes<V> {
+    fn rest() -> SeatFilterLanes<V> {
+        let zero = V::splat(0.0);
+        SeatFilterLanes {
+            s1: [zero; MAX_SECTIONS],
+            s2: [zero; MAX_SECTIONS],
+        }
+    }
+
     /// One output sample per lane, as [`WeightingFilter::process`].
     #[inline(always)]
-    fn process(&mut self, w: &SeatWeighting, x: V) -> V {
+    fn process(&mut self, w: &Biquads, x: V) -> V {
         let mut y = x * w.gain;
         for k in 0..w.sections {
             let (b, a) = (w.b[k], w.a[k]);
@@ -150,6 +266,19 @@ impl<V: Lanes> SeatFilterLanes<V> {
     }
 }
 
+/// The three-axis sums of every lane, and the filters that feed them.
+struct AxesLanes<V> {
+    /// `Wd` on `x` and on `y`.
+    wd: [SeatFilterLanes<V>; 2],
+    /// Step responses of `Wd` and `Wk` (the same in every lane).
+    step: [SeatFilterLanes<f64>; 2],
+    samples: usize,
+    sum_x: [V; 3],
+    sum_y2: [V; 3],
+    sum_ys: [V; 3],
+    sum_s2: [f64; 3],
+}
+
 /// The statistics accumulator of the time loop, one value per lane. With
 /// `FULL`, every figure of [`Statistics`]; without, those the objectives
 /// read (duration, cabin acceleration, chassis roll and pitch, stroke
@@ -159,6 +288,7 @@ pub struct LaneStats<'w, V, const FULL: bool> {
     q_static: [V; N_DOF],
     seat: (f64, f64),
     weighting: Option<(&'w SeatWeighting, SeatFilterLanes<V>)>,
+    axes: Option<AxesLanes<V>>,
     duration: f64,
     int_cabin_acc2: V,
     int_seat_acc2: V,
@@ -188,15 +318,18 @@ impl<'w, V: Lanes, const FULL: bool> LaneStats<'w, V, FULL> {
         LaneStats {
             q_static: std::array::from_fn(|i| y0[i]),
             seat,
-            weighting: weighting.map(|w| {
-                (
-                    w,
-                    SeatFilterLanes {
-                        s1: [zero; MAX_SECTIONS],
-                        s2: [zero; MAX_SECTIONS],
-                    },
-                )
-            }),
+            weighting: weighting.map(|w| (w, SeatFilterLanes::rest())),
+            axes: weighting
+                .and_then(|w| w.horizontal.as_ref())
+                .map(|_| AxesLanes {
+                    wd: [SeatFilterLanes::rest(), SeatFilterLanes::rest()],
+                    step: [SeatFilterLanes::rest(), SeatFilterLanes::rest()],
+                    samples: 0,
+                    sum_x: [zero; 3],
+                    sum_y2: [zero; 3],
+                    sum_ys: [zero; 3],
+                    sum_s2: [0.0; 3],
+                }),
             duration: 0.0,
             int_cabin_acc2: zero,
             int_seat_acc2: zero,
@@ -238,12 +371,30 @@ impl<'w, V: Lanes, const FULL: bool> LaneStats<'w, V, FULL> {
             many(&self.strut_force_peak),
         );
         let (lift, tpeak) = (many(&self.liftoff), many(&self.tyre_peak));
+        let axes = self.axes.as_ref().map(|x| {
+            (
+                x.samples,
+                many(&x.sum_x),
+                many(&x.sum_y2),
+                many(&x.sum_ys),
+                x.sum_s2,
+            )
+        });
         (0..lanes.min(V::N))
             .map(|l| {
                 let mut s = Statistics::new(std::array::from_fn(|i| q[i][l]), self.seat);
                 s.duration = self.duration;
                 s.int_cabin_acc2 = acc2[l];
                 s.int_seat_weighted2 = w2[l];
+                s.seat_axes = axes.as_ref().map(|(n, x, y2, ys, s2)| SeatAxesSums {
+                    samples: *n,
+                    axes: std::array::from_fn(|i| AxisSums {
+                        sum_x: x[i][l],
+                        sum_y2: y2[i][l],
+                        sum_ys: ys[i][l],
+                        sum_s2: s2[i],
+                    }),
+                });
                 s.int_dq2[4] = dq2[4][l];
                 s.int_dq2[5] = dq2[5][l];
                 for j in 0..4 {
@@ -270,7 +421,7 @@ impl<'w, V: Lanes, const FULL: bool> LaneStats<'w, V, FULL> {
     }
 }
 
-impl<V: Lanes, I, const FULL: bool> LaneObserver<V, I> for LaneStats<'_, V, FULL> {
+impl<V: Lanes, I: StageInput, const FULL: bool> LaneObserver<V, I> for LaneStats<'_, V, FULL> {
     #[inline(always)]
     fn observe(&mut self, s: &LaneStep<'_, V, I>) {
         let w = s.weight;
@@ -284,8 +435,31 @@ impl<V: Lanes, I, const FULL: bool> LaneObserver<V, I> for LaneStats<'_, V, FULL
             self.int_seat_acc2 = self.int_seat_acc2 + seat * w * seat;
         }
         if let Some((wt, filter)) = &mut self.weighting {
-            let aw = filter.process(wt, seat);
+            let aw = filter.process(&wt.z, seat);
             self.int_seat_weighted2 = self.int_seat_weighted2 + aw * w * aw;
+            if let (Some(h), Some(x)) = (&wt.horizontal, &mut self.axes) {
+                // The fore-aft and lateral seat accelerations of
+                // `exposure::SeatAxes`, angles about the static ones.
+                let m = s.input.inertial();
+                let theta = s.state[2] - self.q_static[2];
+                let phi = s.state[1] - self.q_static[1];
+                let ax = V::splat(m.a_x) - a[2] * h.seat_z_m + theta * G;
+                let ay = V::splat(m.a_y) - a[1] * h.seat_z_m + phi * G;
+                let wx = x.wd[0].process(&h.wd, ax);
+                let wy = x.wd[1].process(&h.wd, ay);
+                let sd = x.step[0].process(&h.wd, 1.0);
+                let sk = x.step[1].process(&wt.z, 1.0);
+                x.samples += 1;
+                for (i, (raw, y, st)) in [(ax, wx, sd), (ay, wy, sd), (seat, aw, sk)]
+                    .into_iter()
+                    .enumerate()
+                {
+                    x.sum_x[i] = x.sum_x[i] + raw;
+                    x.sum_y2[i] = x.sum_y2[i] + y * y;
+                    x.sum_ys[i] = x.sum_ys[i] + y * st;
+                    x.sum_s2[i] += st * st;
+                }
+            }
         }
         for i in 0..N_DOF {
             if FULL || i == 4 || i == 5 {

@@ -56,12 +56,37 @@ fn case_inputs(ev: &Evaluator) -> Vec<Result<CaseInputs>> {
                         WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?;
                     Some(SeatWeighting::new(&filter))
                 }
+                CabinObjective::AV => {
+                    let wk =
+                        WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?;
+                    let wd =
+                        WeightingFilter::new(Weighting::Wd, 1.0 / dt).map_err(Error::Comfort)?;
+                    Some(SeatWeighting::three_axis(&wd, &wk, ev.truck.cabin.seat_z_m))
+                }
             };
             let wheelbase = Params::new(&ev.truck, case.load).L;
             let table = DriveTable::new(&ev.road, wheelbase, profile, dt)?;
             Ok(CaseInputs { table, seat })
         })
         .collect()
+}
+
+/// The vector sum `a_v` (ISO 2631-1 8.2.3, `k = 1.4, 1.4, 1`) over the
+/// runs: `k_i^2 a_wi^2` summed over the axes, each run's mean-removed sums
+/// pooled over the samples of every run.
+fn seat_a_v(stats: &[Statistics]) -> f64 {
+    let k = crate::comfort::triaxial::K_HEALTH;
+    let mut n = 0usize;
+    let mut sum = 0.0;
+    for s in stats {
+        let Some(x) = &s.seat_axes else {
+            return f64::NAN;
+        };
+        n += x.samples;
+        let c = x.sum_centred2();
+        sum += (0..3).map(|i| k[i] * k[i] * c[i]).sum::<f64>();
+    }
+    (sum / n.max(1) as f64).sqrt()
 }
 
 /// See [`Evaluator::evaluate_batch_with`].
@@ -187,10 +212,14 @@ fn evaluate_group(
     for (d, out) in outs.iter_mut().enumerate() {
         if trucks[d].is_some() {
             let (mut objectives, strokes, violation) = combine(&stats[d], lo, hi);
-            if ev.scenario.cabin_objective == CabinObjective::Weighted {
-                let t: f64 = stats[d].iter().map(|s| s.duration).sum();
-                let int: f64 = stats[d].iter().map(|s| s.int_seat_weighted2).sum();
-                objectives[0] = (int / t).sqrt();
+            match ev.scenario.cabin_objective {
+                CabinObjective::Unweighted => {}
+                CabinObjective::Weighted => {
+                    let t: f64 = stats[d].iter().map(|s| s.duration).sum();
+                    let int: f64 = stats[d].iter().map(|s| s.int_seat_weighted2).sum();
+                    objectives[0] = (int / t).sqrt();
+                }
+                CabinObjective::AV => objectives[0] = seat_a_v(&stats[d]),
             }
             out.objectives = objectives;
             out.strokes_mm = strokes;

@@ -251,13 +251,17 @@ impl SuspensionStudy {
             self.problem.evaluator.stroke_band.map(|v| v * 1e3),
             &spec.aggregate.label(),
         ));
-        if self.problem.evaluator.scenario.cabin_objective == CabinObjective::Weighted {
+        let cabin = self.problem.evaluator.scenario.cabin_objective;
+        if cabin != CabinObjective::Unweighted {
             markdown = markdown.replacen(
                 "\n\n",
-                "\n\nObjective 1 (`cabin_accel_rms_mps2`) is here the ISO 2631-1 Wk-weighted \
-                 RMS a_w at the driver seat (`--cabin-objective weighted`), not the paper's \
-                 unweighted RMS at the cabin CG: that row of the paper's table is not directly \
-                 comparable.\n\n",
+                &format!(
+                    "\n\nObjective 1 (`cabin_accel_rms_mps2`) is here {} \
+                     (`--cabin-objective {}`), not the paper's unweighted RMS at the cabin CG: \
+                     that row of the paper's table is not directly comparable.\n\n",
+                    cabin.describe(),
+                    cabin.name()
+                ),
                 1,
             );
         }

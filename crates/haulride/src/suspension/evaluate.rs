@@ -37,10 +37,40 @@ pub enum CabinObjective {
     /// driver seat point, i.e. the `a_w` the standard's health evaluation
     /// uses (docs/model.md Section 9).
     Weighted,
+    /// The ISO 2631-1 vector sum of the three seat axes (8.2.3),
+    /// `a_v = (1.4^2 a_wx^2 + 1.4^2 a_wy^2 + a_wz^2)^(1/2)`, fore-aft and
+    /// lateral weighted with `Wd`, vertical with `Wk`, each record's mean
+    /// removed: the `a_v` that `simulate` reports for the same run
+    /// (`exposure::SeatAxes`). Over several runs, `a_v^2` is averaged over
+    /// the samples of all of them.
+    #[serde(rename = "a_v")]
+    AV,
 }
 
-/// The words of the file formats and front ends: `unweighted` or
-/// `weighted`. The error is what is allowed.
+impl CabinObjective {
+    /// The word of the file formats and front ends.
+    pub fn name(self) -> &'static str {
+        match self {
+            CabinObjective::Unweighted => "unweighted",
+            CabinObjective::Weighted => "weighted",
+            CabinObjective::AV => "a_v",
+        }
+    }
+
+    /// What objective 1 is, in words.
+    pub fn describe(self) -> &'static str {
+        match self {
+            CabinObjective::Unweighted => "the unweighted RMS vertical acceleration at the cabin CG",
+            CabinObjective::Weighted => "the ISO 2631-1 Wk-weighted RMS a_w at the driver seat",
+            CabinObjective::AV => {
+                "the ISO 2631-1 three-axis vector sum a_v at the driver seat (Wd, Wd, Wk; k = 1.4, 1.4, 1)"
+            }
+        }
+    }
+}
+
+/// The words of the file formats and front ends: `unweighted`,
+/// `weighted` or `a_v`. The error is what is allowed.
 impl std::str::FromStr for CabinObjective {
     type Err = &'static str;
 
@@ -48,7 +78,8 @@ impl std::str::FromStr for CabinObjective {
         match text.trim().to_ascii_lowercase().as_str() {
             "unweighted" => Ok(CabinObjective::Unweighted),
             "weighted" => Ok(CabinObjective::Weighted),
-            _ => Err("must be `unweighted` (the paper's RMS at the cabin CG) or `weighted` (ISO 2631-1 Wk a_w at the seat)"),
+            "a_v" | "av" => Ok(CabinObjective::AV),
+            _ => Err("must be `unweighted` (the paper's RMS at the cabin CG), `weighted` (ISO 2631-1 Wk a_w at the seat) or `a_v` (ISO 2631-1 three-axis vector sum at the seat)"),
         }
     }
 }

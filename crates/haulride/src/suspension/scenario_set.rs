@@ -524,7 +524,7 @@ impl RawSet {
                     file,
                     "cabin_objective",
                     c,
-                    "must be \"unweighted\" or \"weighted\"",
+                    "must be \"unweighted\", \"weighted\" or \"a_v\"",
                 )
             })?,
             None => paper.cabin_objective,

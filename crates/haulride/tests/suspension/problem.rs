@@ -102,3 +102,83 @@ fn weighted_cabin_objective_is_the_iso_2631_a_w_at_the_seat() {
         "Wk attenuates the 1-1.5 Hz chassis modes"
     );
 }
+
+/// `--cabin-objective a_v` is the three-axis vector sum `simulate` reports
+/// for the same run, through every lane kernel of the batch path, and it
+/// pools several runs as one record per run.
+#[test]
+fn a_v_cabin_objective_equals_the_a_v_of_simulate() {
+    use haulride::comfort::ExposureSettings;
+    use haulride::exposure::SeatAxes;
+    use haulride::input::load::LoadCase;
+    use haulride::input::manoeuvre::{DrivingProfile, Manoeuvres};
+    use haulride::lanes::Kernel;
+    use haulride::sim::scenario::Prepared;
+    use haulride::suspension::{CabinObjective, RunCase};
+    let truck = TruckSpec::cat775();
+    // Start, lane change and brake drive the fore-aft and lateral axes.
+    let cases = [(LoadCase::Empty, 30.0), (LoadCase::Loaded, 20.0)].map(|(load, v)| RunCase {
+        load,
+        speed_kmh: v,
+        duration_s: 40.0,
+    });
+    let r = Design::of_truck(&truck);
+    let offline: Vec<(f64, usize)> = cases
+        .iter()
+        .map(|case| {
+            let scenario = TuningScenario {
+                cases: vec![*case],
+                cabin_objective: CabinObjective::AV,
+                ..TuningScenario::default()
+            };
+            let ev = Evaluator::new(&truck, &scenario).unwrap();
+            let on_the_fly = ev.evaluate(&r).objectives[0];
+            // What `simulate` does: the run recorded, then the seat's
+            // three axes evaluated offline (means removed, Wd, Wd, Wk).
+            let p = Prepared::new(&truck, case.load).unwrap();
+            let profile =
+                DrivingProfile::new(case.speed_kmh / 3.6, case.duration_s, Manoeuvres::STANDARD)
+                    .unwrap();
+            let (_, series) = p.run_recorded(&ev.road, &profile, 1e-3, 200.0).unwrap();
+            let axes = SeatAxes::from_series(&series, truck.cabin.seat_z_m);
+            let e = axes.evaluate(&ExposureSettings::default()).unwrap();
+            assert!(
+                (on_the_fly / e.a_v_mps2 - 1.0).abs() < 1e-9,
+                "{}: {on_the_fly} vs simulate's {}",
+                case.load,
+                e.a_v_mps2
+            );
+            // The horizontal axes count: a_v exceeds the vertical a_w.
+            assert!(e.a_v_mps2 > 1.01 * e.axes[2].a_w_mps2);
+            for kernel in [Kernel::Scalar, Kernel::Portable, Kernel::detect()] {
+                let batch = ev.evaluate_batch_with(kernel, &[r, r, r, r, r]);
+                assert!(
+                    batch.iter().all(|o| o.objectives[0] == on_the_fly),
+                    "{kernel:?}"
+                );
+            }
+            (e.a_v_mps2, axes.z.len())
+        })
+        .collect();
+    // Both runs: a_v^2 averaged over the samples of both records.
+    let both = Evaluator::new(
+        &truck,
+        &TuningScenario {
+            cases: cases.to_vec(),
+            cabin_objective: CabinObjective::AV,
+            ..TuningScenario::default()
+        },
+    )
+    .unwrap()
+    .evaluate(&r)
+    .objectives[0];
+    let n: usize = offline.iter().map(|o| o.1).sum();
+    let pooled = (offline.iter().map(|(a, k)| a * a * *k as f64).sum::<f64>() / n as f64).sqrt();
+    assert!((both / pooled - 1.0).abs() < 1e-9, "{both} vs {pooled}");
+    assert_eq!("a_v".parse::<CabinObjective>(), Ok(CabinObjective::AV));
+    assert_eq!(CabinObjective::AV.name(), "a_v");
+    assert_eq!(
+        serde_json::to_string(&CabinObjective::AV).unwrap(),
+        "\"a_v\""
+    );
+}
