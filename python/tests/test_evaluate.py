@@ -41,7 +41,7 @@ def test_constants_match_the_cli(cli):
     assert (haulride.REFERENCE_DESIGN < haulride.BOUNDS[:, 1]).all()
 
 
-@pytest.mark.parametrize("seed,cabin", [(1, "unweighted"), (4, "weighted")])
+@pytest.mark.parametrize("seed,cabin", [(1, "unweighted"), (4, "weighted"), (2, "a_v")])
 def test_same_numbers_as_the_cli(cli, tmp_path, seed, cabin):
     X = np.vstack([haulride.REFERENCE_DESIGN, designs(5)])
     r = haulride.evaluate_designs(X, road_seeds=seed, cabin_objective=cabin)
@@ -59,6 +59,18 @@ def test_same_numbers_as_the_cli(cli, tmp_path, seed, cabin):
             same([r["violation"][i]], [c["violation_m"]])
         assert bool(r["feasible"][i]) == c["feasible"]
         assert r["failure"][i] == c["failure"]
+
+
+def test_each_cabin_objective_gets_its_own_evaluator():
+    # The evaluators are cached per truck, seed and cabin objective: asking
+    # for a_v after the unweighted objective on the same road must not
+    # reuse the unweighted one.
+    X = haulride.REFERENCE_DESIGN[None, :]
+    f = {c: haulride.evaluate_designs(X, road_seeds=7, cabin_objective=c)["F"][0]
+         for c in ("unweighted", "weighted", "a_v")}
+    assert len({v[0] for v in f.values()}) == 3
+    assert f["a_v"][0] > f["weighted"][0]
+    assert f["a_v"][1] == f["unweighted"][1]
 
 
 def test_threads_do_not_change_the_numbers():

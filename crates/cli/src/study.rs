@@ -3,6 +3,7 @@
 
 use crate::common::TruckArgs;
 use crate::error::Result;
+use crate::options::CabinChoice;
 use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
 use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -46,12 +47,17 @@ pub struct Args {
     /// a range A-B or a list; default 20 seeds from 1001).
     #[arg(long, value_name = "SEEDS")]
     holdout_seeds: Option<String>,
+    /// Objective 1: `unweighted` RMS at the cabin CG (the paper's),
+    /// `weighted` (ISO 2631-1 Wk a_w at the seat) or `a_v` (the ISO 2631-1
+    /// three-axis vector sum at the seat).
+    #[arg(long, value_enum, default_value_t = CabinChoice::Unweighted)]
+    cabin_objective: CabinChoice,
     /// Also write PNG copies of the figures.
     #[arg(long)]
     png: bool,
     /// Continue an interrupted study in --out DIR from its optimiser
     /// checkpoint (truck, scenario, budget and seeds come from it).
-    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed", "robust", "holdout_seeds"])]
+    #[arg(long, conflicts_with_all = ["quick", "truck", "pop", "gens", "seed", "road_seed", "robust", "holdout_seeds", "cabin_objective"])]
     resume: bool,
     /// Replace whatever the output directory holds (by default a directory
     /// that holds files is refused).
@@ -126,6 +132,7 @@ pub fn run(a: Args) -> Result<()> {
     settings.seed = a.seed;
     settings.road_seed = a.road_seed;
     settings.png = a.png;
+    settings.cabin_objective = a.cabin_objective.into();
     if a.robust {
         settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
     }

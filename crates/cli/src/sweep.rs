@@ -41,6 +41,12 @@ pub struct Args {
     /// keypoints.json of a study, for the design O.
     #[arg(long, value_name = "FILE")]
     keypoints: Option<PathBuf>,
+    /// Bump stops at the top of the truck's stroke band (`[optimisation]
+    /// stroke_mm`), as the optimisation and the study's exposure map run
+    /// designs; by default at the truck file's maximum strokes, as
+    /// `simulate`.
+    #[arg(long)]
+    band_stops: bool,
     /// Road seeds per cell, comma-separated.
     #[arg(long, value_name = "N,..", default_value = "1,2,3")]
     seeds: String,
@@ -130,27 +136,26 @@ pub fn run(a: Args) -> Result<()> {
         s.parse::<u64>()
             .map_err(|_| CliError::usage("--seeds", s, "must be whole numbers"))
     })?;
+    let design = |name: &str, truck: haulride::input::truck::TruckSpec| {
+        if a.band_stops {
+            SweepDesign::at_band_stops(name, truck)
+        } else {
+            SweepDesign::new(name, truck)
+        }
+    };
     let designs = list("--designs", &a.designs, |s| {
         Ok(match s {
-            "R" | "r" => SweepDesign {
-                name: "R".into(),
-                truck: truck.clone(),
-            },
+            "R" | "r" => design("R", truck.clone()),
             "O" | "o" => {
                 let (name, x) = design_o(&a.keypoints)?;
-                SweepDesign {
-                    truck: Design::from_vector(&x).apply(&truck, "design O")?,
-                    name,
-                }
+                design(&name, Design::from_vector(&x).apply(&truck, "design O")?)
             }
             file => {
                 let p = PathBuf::from(file);
-                SweepDesign {
-                    truck: Design::from_file(&p)?.apply(&truck, file)?,
-                    name: p
-                        .file_stem()
-                        .map_or(file.to_string(), |n| n.to_string_lossy().into_owned()),
-                }
+                let name = p
+                    .file_stem()
+                    .map_or(file.to_string(), |n| n.to_string_lossy().into_owned());
+                design(&name, Design::from_file(&p)?.apply(&truck, file)?)
             }
         })
     })?;

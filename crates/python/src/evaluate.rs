@@ -91,9 +91,8 @@ impl Aggregate {
     }
 }
 
-/// Key of the evaluator cache: truck text, road seed, weighted cabin
-/// objective.
-type EvaluatorKey = (String, u64, bool);
+/// Key of the evaluator cache: truck text, road seed, cabin objective.
+type EvaluatorKey = (String, u64, CabinObjective);
 
 /// Evaluators built so far in this process (a Dask worker runs many chunks
 /// of one study: each seed's road is generated once).
@@ -116,7 +115,7 @@ pub fn evaluators(
     seeds
         .iter()
         .map(|&seed| {
-            let key = (text.clone(), seed, cabin == CabinObjective::Weighted);
+            let key = (text.clone(), seed, cabin);
             if let Some(ev) = cache().lock().expect("cache").get(&key) {
                 return Ok(ev.clone());
             }

@@ -295,6 +295,22 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert!(wbv
         .iter()
         .all(|r| r[7].contains("caution zone") && r[8].contains("caution zone")));
+    // ... and their three seat axes, as wbv.json holds them.
+    let saved = json(&dir.join("wbv.json"));
+    let axes = table_rows(&html, "three seat axes");
+    assert_eq!(axes.len(), 4);
+    for (row, w) in axes.iter().zip(saved.as_array().unwrap()) {
+        let a = &w["seat_axes"];
+        assert_eq!(row[0], w["point"].as_str().unwrap());
+        assert_eq!(row[5], format!("{:.3}", a["a_v_mps2"].as_f64().unwrap()));
+        assert_eq!(row[6], a["dominant_axis"].as_str().unwrap());
+        assert_eq!(row[8], format!("{:.2}", a["vdv_mps1_75"].as_f64().unwrap()));
+        let a_w: Vec<f64> = (0..3).map(|i| a["a_w_mps2"][i].as_f64().unwrap()).collect();
+        // a_v is the vector sum of the axes with k = 1.4, 1.4, 1.
+        let v = ((1.4 * a_w[0]).powi(2) + (1.4 * a_w[1]).powi(2) + a_w[2].powi(2)).sqrt();
+        assert!((v / a["a_v_mps2"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+        assert_eq!(a_w[2], w["a_w_mps2"].as_f64().unwrap(), "z is the Wk a_w");
+    }
 
     exposure_map_matches_its_sweep(&html, &dir);
 
@@ -414,7 +430,8 @@ fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
     assert!(hours(cell("R", "empty", "C", 10.0)) > hours(cell("R", "empty", "F", 40.0)));
 
     // The study's O is its own key point: `haulride sweep` with the
-    // study's keypoints gives the same cell.
+    // study's keypoints and the optimisation's bump stops gives the same
+    // cell.
     let kp = dir.join("optimize/keypoints.json");
     let (code, out, err) = haulride(&[
         "sweep",
@@ -422,6 +439,7 @@ fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
         kp.to_str().unwrap(),
         "--designs",
         "O",
+        "--band-stops",
         "--classes",
         "D",
         "--speeds-kmh",
@@ -436,6 +454,49 @@ fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
     let one: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(&one["cells"][0], cell("O", "loaded", "D", 20.0));
     std::fs::remove_dir_all(dir.join("sweep-check")).unwrap();
+}
+
+/// `study --cabin-objective a_v`: objective 1 of the optimisation is the
+/// seat's three-axis vector sum, which for R is the a_v of the study's two
+/// recorded runs pooled (equal lengths), and the report says so.
+#[test]
+fn study_with_the_a_v_cabin_objective() {
+    let dir = temp_dir("a-v");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "study",
+        "--pop",
+        "8",
+        "--gens",
+        "2",
+        "--cabin-objective",
+        "a_v",
+        "--out",
+        d,
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let meta = json(&dir.join("study.json"));
+    assert_eq!(meta["scenario"]["cabin_objective"], "a_v");
+    let k = json(&dir.join("optimize/keypoints.json"));
+    let r = k["R"]["cabin_accel_rms_mps2"].as_f64().unwrap();
+    let wbv = json(&dir.join("wbv.json"));
+    let a_v: Vec<f64> = wbv
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["point"] == "R")
+        .map(|w| w["seat_axes"]["a_v_mps2"].as_f64().unwrap())
+        .collect();
+    assert_eq!(a_v.len(), 2);
+    let pooled = ((a_v[0].powi(2) + a_v[1].powi(2)) / 2.0).sqrt();
+    assert!((r / pooled - 1.0).abs() < 1e-9, "{r} vs {pooled}");
+    let html = read(&dir.join("report.html"));
+    assert!(
+        html.contains("(`--cabin-objective a_v`;"),
+        "the report names objective 1"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -36,6 +36,7 @@ use crate::error::{Error, Result};
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use crate::input::truck::TruckSpec;
+use crate::model::{Model, Params};
 use crate::road::{gd0_for_iri, iri_for_gd0, Iso8608Class};
 use crate::sim::scenario::{generated_road, road_length_for, Prepared};
 
@@ -77,6 +78,33 @@ pub struct SweepDesign {
     pub name: String,
     /// The truck with the design's strut values.
     pub truck: TruckSpec,
+    /// Where the bump stops sit (m of stroke): `None` at the truck file's
+    /// maximum strokes (as `simulate`), or at the top of the optimisation's
+    /// stroke band, as the optimisation scenario judges designs
+    /// (docs/model.md Section 3.2 item 3, `Model::with_bump_stops_at`).
+    pub bump_stops_m: Option<f64>,
+}
+
+impl SweepDesign {
+    /// The design with the truck file's bump stops.
+    pub fn new(name: &str, truck: TruckSpec) -> SweepDesign {
+        SweepDesign {
+            name: name.to_string(),
+            truck,
+            bump_stops_m: None,
+        }
+    }
+
+    /// The design with its bump stops at the top of the truck's stroke
+    /// band (`[optimisation] stroke_mm`), as the optimisation runs it.
+    pub fn at_band_stops(name: &str, truck: TruckSpec) -> SweepDesign {
+        let top = truck.optimisation.stroke_mm[1] * 1e-3;
+        SweepDesign {
+            name: name.to_string(),
+            truck,
+            bump_stops_m: Some(top),
+        }
+    }
 }
 
 /// The grid and the run settings of a sweep.
@@ -269,10 +297,11 @@ pub struct SeedRun {
 
 /// One seed of one cell: the run `simulate` makes for the same truck, load,
 /// speed (no manoeuvres), duration, `dt`, road level and seed, evaluated at
-/// the seat.
+/// the seat; with `bump_stops_m`, the bump stops moved there first.
 #[allow(clippy::too_many_arguments)]
 pub fn run_seed(
     truck: &TruckSpec,
+    bump_stops_m: Option<f64>,
     load: LoadCase,
     gd0_m3: f64,
     speed_kmh: f64,
@@ -288,7 +317,11 @@ pub fn run_seed(
         seed,
         road_length_for(profile.total_distance()),
     )?;
-    let prepared = Prepared::new(truck, load)?;
+    let model = Model::new(&Params::new(truck, load));
+    let prepared = Prepared::from_model(match bump_stops_m {
+        Some(s) => model.with_bump_stops_at(s),
+        None => model,
+    })?;
     // The time series are only needed at full rate; keep the decimated
     // ones sparse.
     let (_, series) = prepared.run_recorded(&road, &profile, dt, 1.0)?;
@@ -343,6 +376,7 @@ pub fn run_cell(spec: &SweepSpec, c: &CellSpec) -> Result<Cell> {
         .map(|&seed| {
             run_seed(
                 &design.truck,
+                design.bump_stops_m,
                 c.load,
                 gd0,
                 c.speed_kmh,

@@ -94,6 +94,10 @@ pub struct StudyMeta {
     pub threads: usize,
     /// Wall times.
     pub wall: StageTimes,
+    /// Why the exposure map could not be made, if it could not (the rest
+    /// of the study stands without it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exposure_error: Option<String>,
 }
 
 /// The validation table (`validation.json`), the layout of
@@ -266,6 +270,28 @@ pub struct WbvRow {
     pub a8_mps2: f64,
     /// Whether the basic RMS method suffices (ISO 2631-1, 6.3.3).
     pub basic_method_sufficient: bool,
+    /// The three seat axes of the same run (absent in studies made before
+    /// them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat_axes: Option<SeatAxesRow>,
+}
+
+/// The three seat axes of one run after ISO 2631-1 (fore-aft and lateral
+/// `Wd`, vertical `Wk`; `k = 1.4, 1.4, 1`; `exposure::SeatAxes`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeatAxesRow {
+    /// Seat height above the cabin CG (m).
+    pub seat_z_m: f64,
+    /// `a_w` of `x`, `y`, `z` (m/s^2).
+    pub a_w_mps2: [f64; 3],
+    /// Vector sum `a_v` (8.2.3) (m/s^2).
+    pub a_v_mps2: f64,
+    /// Dominant axis of the health evaluation (7.2.3): `x`, `y` or `z`.
+    pub dominant_axis: String,
+    /// `k a_w` of the dominant axis (m/s^2).
+    pub dominant_k_a_w_mps2: f64,
+    /// Combined VDV `(sum k^4 VDV^4)^(1/4)` of the run (m/s^1.75).
+    pub vdv_mps1_75: f64,
 }
 
 /// One row of `optimize/pareto.csv`.

@@ -3,14 +3,14 @@
 
 use super::data::{
     files, to_f32, write_compact_json, AxleCurves, DesignRun, DesignRuns, DesignSeries,
-    DesignStruts, RoadSpectrum, StageTimes, StrutCurves, StudyData, StudyMeta, ValidationResults,
-    ValidationRun, ValidationSeries, WbvRow,
+    DesignStruts, RoadSpectrum, SeatAxesRow, StageTimes, StrutCurves, StudyData, StudyMeta,
+    ValidationResults, ValidationRun, ValidationSeries, WbvRow,
 };
 use super::report::{build_report, ReportFiles};
 use super::validation::{validate, ValidationScenario};
 use crate::comfort::{ExposureSettings, Weighting};
 use crate::error::{Error, Result};
-use crate::exposure::{sweep, to_csv, SweepDesign, SweepReport, SweepSpec};
+use crate::exposure::{sweep, to_csv, SeatAxes, SweepDesign, SweepReport, SweepSpec};
 use crate::input::design::Design;
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
@@ -20,8 +20,8 @@ use crate::road::{welch_psd, RoadProfile, WelchOptions, DEFAULT_N_MAX, DEFAULT_N
 use crate::sim::scenario::{generated_road, road_length_for, Prepared};
 use crate::sim::{CabinWbv, MeasurementPoint, Statistics, TimeSeries};
 use crate::suspension::{
-    combine, Evaluator, RobustSpec, ScenarioSet, StudyContext, SuspensionStudy, TuningScenario,
-    DEFAULT_ROBUST_MARGIN_MM,
+    combine, CabinObjective, Evaluator, RobustSpec, ScenarioSet, StudyContext, SuspensionStudy,
+    TuningScenario, DEFAULT_ROBUST_MARGIN_MM,
 };
 use haulride_io::write_json;
 use haulride_optim::runner::{
@@ -71,6 +71,9 @@ pub struct StudySettings {
     pub robust: Option<RobustSpec>,
     /// Seeds of the held-out roads; `None`: the default 20.
     pub holdout_seeds: Option<Vec<u64>>,
+    /// What objective 1 measures (the paper's: [`CabinObjective::Unweighted`]),
+    /// of the single road and of every scenario of a robust study.
+    pub cabin_objective: CabinObjective,
 }
 
 /// Training roads of `study --robust`: seeds 1-8.
@@ -107,6 +110,7 @@ impl StudySettings {
             resume: false,
             robust: None,
             holdout_seeds: None,
+            cabin_objective: CabinObjective::Unweighted,
         }
     }
 }
@@ -210,9 +214,13 @@ pub fn run_study(
             settings.truck.clone(),
             TuningScenario {
                 road_seed: settings.road_seed,
+                cabin_objective: settings.cabin_objective,
                 ..TuningScenario::default()
             },
-            settings.robust.clone(),
+            settings.robust.clone().map(|mut r| {
+                r.set.cabin_objective = settings.cabin_objective;
+                r
+            }),
             settings.holdout_seeds.clone(),
         ),
     };
@@ -277,7 +285,11 @@ pub fn run_study(
     } else {
         settings.truck_source.clone()
     };
-    run_exposure(truck, &truck_label, &points, dir)?;
+    // A design the map cannot run (no equilibrium on a road, a run that
+    // fails) leaves the map out; the study's other results stand.
+    let exposure_error = run_exposure(truck, &truck_label, &points, dir)
+        .err()
+        .map(|e| e.to_string());
     let exposure_s = t.elapsed().as_secs_f64();
 
     let meta = StudyMeta {
@@ -304,6 +316,7 @@ pub fn run_study(
             exposure_s,
             total_s: validation_s + optimisation_s + designs_s + exposure_s,
         },
+        exposure_error,
     };
     write_json(dir.join(files::META), &meta)?;
 
@@ -464,6 +477,12 @@ fn run_designs(evaluator: &Evaluator, points: &[(&str, [f64; 8])], dir: &Path) -
                     source: Box::new(source),
                 })?;
             let w = seat.evaluation;
+            let axes = SeatAxes::from_series(ts, truck.cabin.seat_z_m)
+                .evaluate(&settings)
+                .map_err(|source| Error::WholeBody {
+                    point: point.to_string(),
+                    source: Box::new(source),
+                })?;
             wbv.push(WbvRow {
                 point: point.to_string(),
                 load: load.to_string(),
@@ -479,6 +498,14 @@ fn run_designs(evaluator: &Evaluator, points: &[(&str, [f64; 8])], dir: &Path) -
                 vdv_zone: w.vdv_zone,
                 a8_mps2: w.a8_mps2,
                 basic_method_sufficient: w.basic_method_sufficient,
+                seat_axes: Some(SeatAxesRow {
+                    seat_z_m: truck.cabin.seat_z_m,
+                    a_w_mps2: [0, 1, 2].map(|i| axes.axes[i].a_w_mps2),
+                    a_v_mps2: axes.a_v_mps2,
+                    dominant_axis: axes.dominant_axis.name().to_string(),
+                    dominant_k_a_w_mps2: axes.dominant_k_a_w_mps2,
+                    vdv_mps1_75: axes.vdv_mps1_75,
+                }),
             });
         }
         designs.designs.push(series);
@@ -491,9 +518,11 @@ fn run_designs(evaluator: &Evaluator, points: &[(&str, [f64; 8])], dir: &Path) -
 
 /// The exposure map: [`SweepSpec::default_grid`] (classes C to F, 10 to
 /// 40 km/h, empty and loaded, seeds 1-3 of 60 s) for the key designs
-/// (R, and the study's own O when the front has one), written as
-/// `exposure/sweep.json` and `exposure/sweep.csv` exactly as
-/// `haulride sweep --keypoints optimize/keypoints.json` writes them.
+/// (R, and the study's own O when the front has one) with the bump stops
+/// at the top of the stroke band, as the optimisation judged them, written
+/// as `exposure/sweep.json` and `exposure/sweep.csv` exactly as
+/// `haulride sweep --keypoints optimize/keypoints.json --band-stops`
+/// writes them.
 fn run_exposure(
     truck: &TruckSpec,
     truck_label: &str,
@@ -503,10 +532,10 @@ fn run_exposure(
     let designs = points
         .iter()
         .map(|&(name, x)| {
-            Ok(SweepDesign {
-                name: name.to_string(),
-                truck: Design::from_vector(&x).apply(truck, &format!("design {name}"))?,
-            })
+            Ok(SweepDesign::at_band_stops(
+                name,
+                Design::from_vector(&x).apply(truck, &format!("design {name}"))?,
+            ))
         })
         .collect::<Result<Vec<_>>>()?;
     let spec = SweepSpec::default_grid(designs);

@@ -6,8 +6,8 @@
 use super::data::{files, StudyData};
 use super::figures;
 use super::tables::{
-    changes_table, class_text, gd0_text, pct, reference_note, report_err, table3, table4_ours,
-    table4_paper, wbv_table,
+    changes_table, class_text, gd0_text, pct, reference_note, report_err, seat_axes_table, table3,
+    table4_ours, table4_paper, wbv_table,
 };
 use crate::error::Result;
 use haulride_plot::{svg_to_png, HtmlReport, Section};
@@ -305,8 +305,14 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         );
     }
     for w in &data.wbv {
+        let axes = w.seat_axes.as_ref().map_or(String::new(), |a| {
+            format!(
+                "; three axes: a_v = {:.2} m/s², dominant axis {}",
+                a.a_v_mps2, a.dominant_axis
+            )
+        });
         items.push(format!(
-            "Point {} {}: a_w = {:.2} m/s² (Wk, at the seat), {} for {} h a day.",
+            "Point {} {}: a_w = {:.2} m/s² (Wk, at the seat), {} for {} h a day{axes}.",
             w.point, w.load, w.a_w_mps2, w.zone, w.exposure_h
         ));
     }
@@ -327,10 +333,11 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
 
     let s = r.section("Optimisation (paper Figure 4, Table 4)");
     s.paragraph(&format!(
-        "{} over the eight strut parameters, minimising the RMS cabin vertical \
-         acceleration, chassis roll and chassis pitch combined over both runs, with every \
-         strut's stroke kept in the band; {} designs evaluated, {} in the final front.",
+        "{} over the eight strut parameters, minimising {}, chassis roll and chassis pitch \
+         combined over both runs, with every strut's stroke kept in the band; {} designs \
+         evaluated, {} in the final front.",
         algorithm_label(&data.run.algorithm),
+        cabin_objective_text(data),
         data.run.evaluations,
         data.pareto.len()
     ));
@@ -369,10 +376,24 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
          content outside roughly 4-12.5 Hz, where Wk is close to one.",
     );
     s.table(wbv_table(data)?);
+    if let Some(t) = seat_axes_table(data)? {
+        s.paragraph(
+            "The seat also moves fore-aft and sideways: cabin pitch and roll swing a seat above \
+             the cabin's centre of gravity and tilt it against gravity, and the start, lane \
+             change and brake add their own accelerations. ISO 2631-1 weights those axes with \
+             Wd and multiplies them by 1.4 for health.",
+        );
+        s.table(t);
+    }
 
     if let Some(x) = &data.exposure {
         let s = r.section("Exposure map");
         exposure_section(s, x, figs)?;
+    } else if let Some(e) = &m.exposure_error {
+        r.section("Exposure map").paragraph(&format!(
+            "The exposure map (classes C to F, 10 to 40 km/h, empty and loaded) could not be \
+             made: {e}"
+        ));
     }
 
     let s = r.section("Files");
@@ -516,6 +537,23 @@ pub fn build_report(data: &StudyData, dir: &Path, png: bool) -> Result<ReportFil
         report,
         figures: written,
     })
+}
+
+/// Objective 1 in words: the paper's RMS, or the ISO 2631-1 measure the
+/// study was asked for (then not comparable with the paper's Table 4 row).
+fn cabin_objective_text(data: &StudyData) -> String {
+    let c = data.meta.scenario.cabin_objective;
+    match c {
+        crate::suspension::CabinObjective::Unweighted => {
+            "the RMS cabin vertical acceleration".to_string()
+        }
+        _ => format!(
+            "{} as objective 1 (`--cabin-objective {}`; the paper's Table 4 row of the cabin \
+             acceleration is then not directly comparable)",
+            c.describe(),
+            c.name()
+        ),
+    }
 }
 
 /// The display name of the algorithm recorded in `run.json` (`nsga2` is the

@@ -249,6 +249,51 @@ pub(super) fn wbv_table(data: &StudyData) -> Result<Table> {
     Ok(t)
 }
 
+/// The three seat axes of the key designs' runs, when the study has them.
+pub(super) fn seat_axes_table(data: &StudyData) -> Result<Option<Table>> {
+    let rows: Vec<_> = data
+        .wbv
+        .iter()
+        .filter_map(|w| w.seat_axes.as_ref().map(|a| (w, a)))
+        .collect();
+    let Some((_, first)) = rows.first() else {
+        return Ok(None);
+    };
+    let mut t = Table::new(&[
+        "Design",
+        "Load",
+        "a_w fore-aft x, Wd [m/s²]",
+        "a_w lateral y, Wd [m/s²]",
+        "a_w vertical z, Wk [m/s²]",
+        "a_v [m/s²]",
+        "Dominant axis",
+        "k·a_w of the dominant axis [m/s²]",
+        "Combined VDV of the run [m/s^1.75]",
+    ])
+    .caption(&format!(
+        "The three seat axes after ISO 2631-1 in the same runs (seat {:+.2} m above the cabin \
+         CG; the horizontal axes from cabin pitch and roll, their gravity components and the \
+         manoeuvres): a_v = (1.4² a_wx² + 1.4² a_wy² + a_wz²)^½ (8.2.3), the health \
+         assessment on the axis of largest k·a_w (7.2.3), combined VDV (Σ k⁴ VDV⁴)^¼.",
+        first.seat_z_m
+    ));
+    for (w, a) in rows {
+        t.row(&[
+            w.point.clone(),
+            w.load.clone(),
+            format!("{:.3}", a.a_w_mps2[0]),
+            format!("{:.3}", a.a_w_mps2[1]),
+            format!("{:.3}", a.a_w_mps2[2]),
+            format!("{:.3}", a.a_v_mps2),
+            a.dominant_axis.clone(),
+            format!("{:.3}", a.dominant_k_a_w_mps2),
+            format!("{:.2}", a.vdv_mps1_75),
+        ])
+        .map_err(report_err)?;
+    }
+    Ok(Some(t))
+}
+
 /// Says so when R itself leaves the stroke band (and so is not on the front).
 pub(super) fn reference_note(points: &[KeyPointValues], band: [f64; 2]) -> Option<String> {
     let r = points.iter().find(|p| p.name == "R")?;

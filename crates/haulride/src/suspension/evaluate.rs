@@ -26,7 +26,7 @@ pub struct RunCase {
 }
 
 /// What the first objective measures.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum CabinObjective {
     /// RMS of the unweighted cabin vertical acceleration at the cabin CG, as
