@@ -68,8 +68,9 @@ pub use psd::{
     WelchOptions, DEFAULT_SEGMENT_LEN,
 };
 pub use spec::{
-    Coherence, RoadSpec, DEFAULT_DX_M, DEFAULT_FADE_IN_M, DEFAULT_KAPPA, DEFAULT_LENGTH_M,
-    DEFAULT_N_MAX, DEFAULT_N_MIN, DEFAULT_WAVINESS, MAX_DX_M, N0_CYCLES_PER_M,
+    rational_defaults, Coherence, RationalParameters, RoadSpec, DEFAULT_DX_M, DEFAULT_FADE_IN_M,
+    DEFAULT_KAPPA, DEFAULT_LENGTH_M, DEFAULT_N_MAX, DEFAULT_N_MIN, DEFAULT_WAVINESS, MAX_DX_M,
+    N0_CYCLES_PER_M, RATIONAL_DEFAULTS_OMEGA_P,
 };
 
 /// Result type of the road module.

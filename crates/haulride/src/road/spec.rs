@@ -47,10 +47,12 @@ fn default_fade_in() -> f64 {
 
 /// The left/right coherence model of a generated road.
 ///
-/// In JSON/TOML: `{"model": "exponential"}` (the default; uses the spec's
-/// `kappa`) or `{"model": "rational", "a": .., "n_a": .., "w": .., "p": ..}`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "model", rename_all = "lowercase", deny_unknown_fields)]
+/// In JSON/TOML: `"exponential"` or `{"model": "exponential"}` (the default;
+/// uses the spec's `kappa`), `"rational"` or `{"model": "rational"}` (the
+/// rational model with the published defaults of the road's ISO 8608 class,
+/// [`rational_defaults`]), or `{"model": "rational", "a": .., "n_a": ..,
+/// "w": .., "p": ..}` with all four parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub enum Coherence {
     /// `gamma(n) = exp(-kappa n B)` with the spec's `kappa` (docs/model.md
     /// Section 7).
@@ -58,9 +60,7 @@ pub enum Coherence {
     Exponential,
     /// The rational model compared by Kropáč and Múčka (after Ammon):
     /// `gamma(n) = [1 + (n B^a / n_a)^w]^(-p)`, with the track distance `B`
-    /// in m and `n` in cycles/m. The parameters are fitted to measured road
-    /// pairs in the literature; haulride has no default for them (we could
-    /// not check the published values here), so the spec must give all four.
+    /// in m and `n` in cycles/m, with the given parameters.
     Rational {
         /// Exponent of the track distance, `a` (dimensionless).
         a: f64,
@@ -71,6 +71,147 @@ pub enum Coherence {
         /// Decay exponent `p`.
         p: f64,
     },
+    /// The rational model with the defaults of the road's ISO 8608 class
+    /// ([`rational_defaults`]; classes A to E).
+    RationalDefault,
+}
+
+/// Parameters `(a, n_a, w, p)` of the rational coherence model.
+pub type RationalParameters = (f64, f64, f64, f64);
+
+/// Default rational-coherence parameters per ISO 8608 class, as Project
+/// Chrono's `RandomSurfaceTerrain` (Chrono::Vehicle, after Löhe and
+/// Zehelein 2005 and Mitschke and Wallentowitz) gives them: its coherence
+/// `[1 + (omega B^a / omega_p)^w]^(-p)` with the angular spatial frequency
+/// `omega = 2 pi n` (rad/m), `a = 1`, `w` = the road's waviness (2 for ISO
+/// 8608), and `(omega_p, p)` = A (8.5, 3.5), B (5.3, 2.2), C (3.0, 1.3),
+/// D (1.6, 0.8), E (0.8, 0.5) rad/m. In cycles/m, `n_a = omega_p / (2 pi)`.
+/// Chrono has no correlated variant of classes F to H ("due to the lack of
+/// test results with real road surfaces"), so neither does haulride.
+pub const RATIONAL_DEFAULTS_OMEGA_P: [(Iso8608Class, f64, f64); 5] = [
+    (Iso8608Class::A, 8.5, 3.5),
+    (Iso8608Class::B, 5.3, 2.2),
+    (Iso8608Class::C, 3.0, 1.3),
+    (Iso8608Class::D, 1.6, 0.8),
+    (Iso8608Class::E, 0.8, 0.5),
+];
+
+/// The default `(a, n_a, w, p)` of the rational coherence model for a road
+/// of level `gd0_m3` (see [`RATIONAL_DEFAULTS_OMEGA_P`]); an error for
+/// classes F to H, which have no published default.
+pub fn rational_defaults(gd0_m3: f64) -> Result<RationalParameters> {
+    let class = Iso8608Class::classify(gd0_m3)?;
+    RATIONAL_DEFAULTS_OMEGA_P
+        .iter()
+        .find(|d| d.0 == class)
+        .map(|&(_, omega_p, p)| {
+            (
+                1.0,
+                omega_p / (2.0 * std::f64::consts::PI),
+                DEFAULT_WAVINESS,
+                p,
+            )
+        })
+        .ok_or_else(|| {
+            invalid(
+                "gd0_m3",
+                gd0_m3,
+                format!(
+                    "of ISO 8608 class A to E for the rational coherence model's default \
+                     parameters (this level is class {class}, for which none is published): \
+                     give coherence a, n_a, w and p, or use the exponential model"
+                ),
+            )
+        })
+}
+
+/// The tagged form of [`Coherence`] in files.
+#[derive(Serialize, Deserialize)]
+#[serde(tag = "model", rename_all = "lowercase", deny_unknown_fields)]
+enum TaggedCoherence {
+    Exponential,
+    Rational {
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        a: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        n_a: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        w: Option<f64>,
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        p: Option<f64>,
+    },
+}
+
+impl Serialize for Coherence {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match *self {
+            Coherence::Exponential => TaggedCoherence::Exponential,
+            Coherence::Rational { a, n_a, w, p } => TaggedCoherence::Rational {
+                a: Some(a),
+                n_a: Some(n_a),
+                w: Some(w),
+                p: Some(p),
+            },
+            Coherence::RationalDefault => TaggedCoherence::Rational {
+                a: None,
+                n_a: None,
+                w: None,
+                p: None,
+            },
+        }
+        .serialize(s)
+    }
+}
+
+impl<'de> Deserialize<'de> for Coherence {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = Coherence;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(
+                    "\"exponential\", \"rational\" or a table with `model` and, for the \
+                     rational model, all of a, n_a, w and p or none",
+                )
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> std::result::Result<Coherence, E> {
+                match v {
+                    "exponential" => Ok(Coherence::Exponential),
+                    "rational" => Ok(Coherence::RationalDefault),
+                    other => Err(E::invalid_value(serde::de::Unexpected::Str(other), &self)),
+                }
+            }
+            fn visit_map<M: serde::de::MapAccess<'de>>(
+                self,
+                m: M,
+            ) -> std::result::Result<Coherence, M::Error> {
+                let t =
+                    TaggedCoherence::deserialize(serde::de::value::MapAccessDeserializer::new(m))?;
+                Ok(match t {
+                    TaggedCoherence::Exponential => Coherence::Exponential,
+                    TaggedCoherence::Rational {
+                        a: None,
+                        n_a: None,
+                        w: None,
+                        p: None,
+                    } => Coherence::RationalDefault,
+                    TaggedCoherence::Rational {
+                        a: Some(a),
+                        n_a: Some(n_a),
+                        w: Some(w),
+                        p: Some(p),
+                    } => Coherence::Rational { a, n_a, w, p },
+                    TaggedCoherence::Rational { .. } => {
+                        return Err(serde::de::Error::custom(
+                            "the rational coherence model takes all of a, n_a, w and p, or none \
+                             (then the defaults of the road's ISO 8608 class)",
+                        ))
+                    }
+                })
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
 }
 
 /// Everything that determines one random two-track road realisation.
@@ -146,12 +287,17 @@ impl RoadSpec {
     /// `gamma(n) = exp(-kappa*n*B)` (docs/model.md Section 7) or the rational
     /// `[1 + (n B^a / n_a)^w]^(-p)`; the magnitude-squared coherence is
     /// `gamma^2`.
+    ///
+    /// With [`Coherence::RationalDefault`] on a level without defaults
+    /// (class F to H; [`RoadSpec::validate`] refuses it) the value is NaN.
     pub fn gamma(&self, n: f64) -> f64 {
+        let rational = |(a, n_a, w, p): RationalParameters| {
+            (1.0 + (n * self.track_width_m.powf(a) / n_a).powf(w)).powf(-p)
+        };
         match self.coherence {
             Coherence::Exponential => (-self.kappa * n * self.track_width_m).exp(),
-            Coherence::Rational { a, n_a, w, p } => {
-                (1.0 + (n * self.track_width_m.powf(a) / n_a).powf(w)).powf(-p)
-            }
+            Coherence::Rational { a, n_a, w, p } => rational((a, n_a, w, p)),
+            Coherence::RationalDefault => rational_defaults(self.gd0_m3).map_or(f64::NAN, rational),
         }
     }
 
@@ -197,6 +343,9 @@ impl RoadSpec {
             positive("coherence.n_a", n_a, "")?;
             positive("coherence.w", w, "")?;
             positive("coherence.p", p, "")?;
+        }
+        if self.coherence == Coherence::RationalDefault {
+            rational_defaults(self.gd0_m3)?;
         }
         if !(self.fade_in_m.is_finite() && self.fade_in_m >= 0.0) {
             return Err(invalid(

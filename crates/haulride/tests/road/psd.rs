@@ -190,3 +190,90 @@ fn left_right_coherence_follows_the_rational_model() {
     .unwrap();
     assert!(matches!(s.coherence, Coherence::Rational { .. }));
 }
+
+/// `coherence = "rational"` alone: the rational model with the defaults of
+/// the road's ISO 8608 class (Project Chrono's `RandomSurfaceTerrain`
+/// values, `omega = 2 pi n`), checked by hand, generated faithfully, and
+/// refused where no default is published (classes F to H).
+#[test]
+fn rational_coherence_defaults_follow_the_road_class() {
+    use haulride::road::{rational_defaults, Coherence, Iso8608Class, RATIONAL_DEFAULTS_OMEGA_P};
+    use std::f64::consts::PI;
+    // The file forms: a bare name, or the table without parameters.
+    #[derive(serde::Deserialize)]
+    struct Doc {
+        road: RoadSpec,
+    }
+    let toml_doc: Doc = toml::from_str(
+        "[road]\ngd0_m3 = 0.002\ntrack_width_m = 3.6\nseed = 3\ncoherence = \"rational\"\n",
+    )
+    .unwrap();
+    assert_eq!(toml_doc.road.coherence, Coherence::RationalDefault);
+    for json in [r#""rational""#, r#"{"model": "rational"}"#] {
+        let c: Coherence = serde_json::from_str(json).unwrap();
+        assert_eq!(c, Coherence::RationalDefault, "{json}");
+    }
+    let c: Coherence = serde_json::from_str(r#""exponential""#).unwrap();
+    assert_eq!(c, Coherence::Exponential);
+    assert_eq!(
+        serde_json::to_string(&Coherence::RationalDefault).unwrap(),
+        r#"{"model":"rational"}"#
+    );
+    let partial = serde_json::from_str::<Coherence>(r#"{"model": "rational", "p": 1}"#);
+    assert!(partial
+        .unwrap_err()
+        .to_string()
+        .contains("all of a, n_a, w and p"));
+    assert!(serde_json::from_str::<Coherence>(r#""ammon""#).is_err());
+
+    // The defaults: a = 1, w = 2, n_a = omega_p / (2 pi), p per class.
+    assert_eq!(RATIONAL_DEFAULTS_OMEGA_P.len(), 5);
+    let d = rational_defaults(Iso8608Class::D.gd0_m3()).unwrap();
+    assert_eq!(d, (1.0, 1.6 / (2.0 * PI), 2.0, 0.8));
+    assert_eq!(rational_defaults(Iso8608Class::C.gd0_m3()).unwrap().3, 1.3);
+    assert_eq!(rational_defaults(Iso8608Class::A.gd0_m3()).unwrap().3, 3.5);
+    // Chrono's form [1 + (omega B / omega_p)^2]^(-p) at n = 0.1 cycles/m,
+    // B = 3.6 m, class D: omega B / omega_p = 0.6283 * 3.6 / 1.6 = 1.4137,
+    // gamma = (1 + 1.9986)^(-0.8) = 0.41539.
+    let mut spec = RoadSpec::new(2000e-6, 3.6, 21);
+    spec.coherence = Coherence::RationalDefault;
+    spec.validate().unwrap();
+    assert!(
+        (spec.gamma(0.1) - 0.41539).abs() < 1e-5,
+        "{}",
+        spec.gamma(0.1)
+    );
+    for n in [0.02, 0.3, 1.5] {
+        let omega = 2.0 * PI * n;
+        let chrono = (1.0 + (omega * 3.6 / 1.6).powi(2)).powf(-0.8);
+        assert!((spec.gamma(n) - chrono).abs() < 1e-14);
+    }
+    // The class follows the level: class E at 4000e-6.
+    let mut e = spec.clone();
+    e.gd0_m3 = 4000e-6;
+    let omega = 2.0 * PI * 0.1;
+    assert!((e.gamma(0.1) - (1.0 + (omega * 3.6 / 0.8).powi(2)).powf(-0.5)).abs() < 1e-14);
+
+    // The generated tracks follow the default model.
+    spec.length_m = 20_000.0;
+    let p = generate(&spec).unwrap();
+    let cross =
+        welch_cross_spectrum(p.left(), p.right(), p.dx(), &WelchOptions::default()).unwrap();
+    let coh = cross.coherence();
+    for n0 in [0.02, 0.05, 0.1, 0.2, 0.4, 1.0] {
+        let est = band_mean(&cross.n, |i| coh[i], n0);
+        let target = band_mean(&cross.n, |i| spec.gamma(cross.n[i]).powi(2), n0);
+        assert!(
+            (est - target).abs() < 0.06,
+            "coherence {est} vs gamma^2 = {target} at n = {n0}"
+        );
+    }
+
+    // Class F has no published default: refused, naming the level.
+    let mut f = RoadSpec::new(Iso8608Class::F.gd0_m3(), 3.6, 1);
+    f.coherence = Coherence::RationalDefault;
+    let err = f.validate().unwrap_err().to_string();
+    assert!(err.contains("gd0_m3") && err.contains("class F"), "{err}");
+    assert!(f.gamma(0.1).is_nan());
+    assert!(generate(&f).is_err());
+}
