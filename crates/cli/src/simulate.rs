@@ -2,8 +2,8 @@
 
 use crate::common::{positive, print_json, AxesJson, RoadArgs, TruckArgs, WbvArgs};
 use crate::error::Result;
-use haulride::comfort::ComfortError;
 use haulride::comfort::TriaxialEvaluation;
+use haulride::comfort::{spinal_dose_vertical, ComfortError, LifetimeExposure, SpinalDose};
 use haulride::error::Error;
 use haulride::exposure::SeatAxes;
 use haulride::input::load::LoadCase;
@@ -88,6 +88,10 @@ struct Report<'a> {
     /// manoeuvres; vertical as `wbv` at the seat), ISO 2631-1 with Wd, Wd,
     /// Wk and k = 1.4, 1.4, 1; null when the run is too short.
     seat_axes: Option<SeatAxesReport>,
+    /// Repeated shocks on the vertical seat axis: the ISO 2631-5:2004 dose
+    /// chain on the seat acceleration (a surrogate, its `warnings` say
+    /// why and where the standard applies); null when the run is too short.
+    spinal_dose: Option<SpinalDose>,
 }
 
 /// The `seat_axes` block.
@@ -162,6 +166,17 @@ pub fn run(a: Args) -> Result<()> {
         Err(Error::Comfort(ComfortError::SignalTooShort { .. })) => None,
         Err(e) => return Err(e.into()),
     };
+    // Repeated shocks on the seat's vertical axis, at the full rate.
+    let spinal_dose = match spinal_dose_vertical(
+        &series.seat_accel,
+        series.full_rate_hz,
+        exposure.daily_exposure_h,
+        &LifetimeExposure::default(),
+    ) {
+        Ok(d) => Some(d),
+        Err(ComfortError::SignalTooShort { .. }) => None,
+        Err(e) => return Err(Error::Comfort(e).into()),
+    };
     let report = Report {
         haulride_version: env!("CARGO_PKG_VERSION"),
         truck: truck.name.clone(),
@@ -179,6 +194,7 @@ pub fn run(a: Args) -> Result<()> {
         seat_axes: seat_axes
             .as_ref()
             .map(|e| seat_axes_report(e, truck.cabin.seat_z_m)),
+        spinal_dose,
     };
     if let Some(dir) = &a.out {
         haulride_io::write_atomic(dir.join("timeseries.csv"), series.to_csv().as_bytes())?;
@@ -229,6 +245,21 @@ pub fn run(a: Args) -> Result<()> {
                 e.vdv_mps1_75,
                 e.dominant_axis.describe()
             );
+        }
+        if let Some(d) = &report.spinal_dose {
+            outln!();
+            outln!(
+                "repeated shocks, seat vertical ({}): S_ed {:.3} MPa ({} probability), R {:.3} \
+                 ({} probability)",
+                d.method,
+                d.s_ed_mpa,
+                d.s_ed_probability,
+                d.r_factor,
+                d.r_probability
+            );
+            for w in &d.warnings {
+                outln!("  - {w}");
+            }
         }
         if !validity.valid {
             outln!();

@@ -200,3 +200,17 @@ fn a_sweep_cell_equals_single_simulate_runs() {
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 2);
 }
+
+/// `simulate --json` reports the repeated-shock dose of the seat's vertical
+/// axis with the warnings that it is a surrogate and, for a smooth random
+/// road, outside ISO 2631-5's scope.
+#[test]
+fn simulate_reports_the_spinal_dose_with_its_warnings() {
+    let v = json(&["simulate", "--duration-s", "20", "--json"]);
+    let d = &v["spinal_dose"];
+    assert!(d["s_ed_mpa"].as_f64().unwrap() > 0.0);
+    assert!(d["method"].as_str().unwrap().contains("ISO 2631-5:2004"));
+    let w = d["warnings"].to_string();
+    assert!(w.contains("surrogate"), "{w}");
+    assert!(w.contains("outside the scope of ISO 2631-5"), "{w}");
+}

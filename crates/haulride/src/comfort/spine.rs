@@ -44,6 +44,17 @@
 //! ISO 2631-5 is meant for vibration **containing repeated shocks**. A
 //! record whose `Wk` crest factor is at most 9 (ISO 2631-1, 6.2.1: the basic
 //! method suffices) is outside that scope, and the evaluation warns.
+//!
+//! # The 2018 edition
+//!
+//! Of ISO 2631-5:2018 only the scope is public: seated people, compression
+//! of the lumbar vertebral end-plates, unweighted vertical acceleration at
+//! the seat-occupant interface with peaks up to 137.3 m/s^2 (14 g) over a
+//! 0.01-80 Hz bandwidth, two exposure regimes. Its spinal-response model,
+//! dose formulae and assessment constants are not, so none of it is
+//! implemented; the evaluation checks its scope only and warns above
+//! [`MAX_PEAK_2018_MPS2`] and below a `2 x` [`BANDWIDTH_2018_HZ`] sampling
+//! rate.
 
 use serde::Serialize;
 
@@ -69,6 +80,11 @@ pub const R_HIGH: f64 = 1.2;
 /// Crest factor at or below which a record is not shock-type (ISO 2631-1,
 /// 6.2.1).
 pub const SHOCK_CREST_FACTOR: f64 = 9.0;
+/// Largest unweighted vertical peak ISO 2631-5:2018 applies to (m/s^2,
+/// 14 g; its scope).
+pub const MAX_PEAK_2018_MPS2: f64 = 137.3;
+/// Upper end of ISO 2631-5:2018's measurement bandwidth (Hz; 0.01 to 80 Hz).
+pub const BANDWIDTH_2018_HZ: f64 = 80.0;
 
 /// The largest positive value between consecutive zero crossings of
 /// `response` (one peak per positive excursion; a sample of exactly 0
@@ -259,6 +275,19 @@ pub fn spinal_dose_vertical(
             "the Wk crest factor {wk_crest_factor:.1} is at most {SHOCK_CREST_FACTOR}: the \
              record is not dominated by repeated shocks, which is outside the scope of \
              ISO 2631-5; ISO 2631-1 (a_w, VDV) is the method for it"
+        ));
+    }
+    let raw_peak = centred.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if raw_peak > MAX_PEAK_2018_MPS2 {
+        warnings.push(format!(
+            "the record's largest value {raw_peak:.1} m/s^2 exceeds the 137.3 m/s^2 (14 g) up \
+             to which ISO 2631-5:2018 applies"
+        ));
+    }
+    if fs_hz < 2.0 * BANDWIDTH_2018_HZ {
+        warnings.push(format!(
+            "sampling rate {fs_hz} Hz cannot hold ISO 2631-5:2018's 0.01-80 Hz measurement \
+             bandwidth (at least 160 Hz): short shocks are under-resolved"
         ));
     }
     Ok(SpinalDose {

@@ -207,3 +207,35 @@ fn iso_2631_5_pieces_and_scope() {
     };
     assert!(spinal_dose_vertical(&sine(1.0, 4.0, 1000.0, 20.0), 1000.0, 8.0, &bad).is_err());
 }
+
+/// ISO 2631-5:2018's scope (vertical peaks up to 137.3 m/s^2, a 0.01-80 Hz
+/// bandwidth): a record beyond it says so, one inside does not.
+#[test]
+fn iso_2631_5_2018_scope_warnings() {
+    let life = LifetimeExposure::default();
+    let inside = spinal_dose_vertical(&shock_train(100.0, 10.0, 60), 1000.0, 8.0, &life).unwrap();
+    assert!(
+        !inside.warnings.iter().any(|w| w.contains("2631-5:2018")),
+        "{:?}",
+        inside.warnings
+    );
+    // 150 m/s^2 shocks exceed 14 g.
+    let severe = spinal_dose_vertical(&shock_train(150.0, 10.0, 60), 1000.0, 8.0, &life).unwrap();
+    assert!(
+        severe.warnings.iter().any(|w| w.contains("137.3 m/s^2")),
+        "{:?}",
+        severe.warnings
+    );
+    // 100 Hz sampling cannot hold an 80 Hz bandwidth.
+    let coarse: Vec<f64> = shock_train(20.0, 10.0, 60)
+        .iter()
+        .step_by(10)
+        .copied()
+        .collect();
+    let d = spinal_dose_vertical(&coarse, 100.0, 8.0, &life).unwrap();
+    assert!(
+        d.warnings.iter().any(|w| w.contains("80 Hz")),
+        "{:?}",
+        d.warnings
+    );
+}
