@@ -52,8 +52,9 @@ pub struct Args {
     #[arg(long)]
     road_seed: Option<u64>,
     /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
-    /// paper's, the default), or `weighted`: ISO 2631-1 Wk a_w at the
-    /// driver seat.
+    /// paper's, the default), `weighted`: ISO 2631-1 Wk a_w at the driver
+    /// seat, or `a_v`: the ISO 2631-1 three-axis vector sum at the driver
+    /// seat (Wd, Wd, Wk; k = 1.4, 1.4, 1).
     #[arg(long, value_enum)]
     cabin_objective: Option<CabinChoice>,
     #[command(flatten)]
@@ -212,13 +213,6 @@ impl Target {
     }
 }
 
-fn cabin_name(c: CabinObjective) -> &'static str {
-    match c {
-        CabinObjective::Unweighted => "unweighted",
-        CabinObjective::Weighted => "weighted",
-    }
-}
-
 /// The options given beside `--resume DIR` must agree with its checkpoint.
 fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     use crate::resume::{same, same_folder, same_truck};
@@ -241,9 +235,12 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
         let given = a
             .road_seed
             .map(|s| ("--road-seed", s.to_string()))
-            .or(a
-                .cabin_objective
-                .map(|c| ("--cabin-objective", cabin_name(c.into()).to_string())))
+            .or(a.cabin_objective.map(|c| {
+                (
+                    "--cabin-objective",
+                    CabinObjective::from(c).name().to_string(),
+                )
+            }))
             .or(a.scenarios.first_given());
         return match given {
             Some((flag, value)) => Err(CliError::usage(
@@ -263,8 +260,8 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     same(
         dir,
         "--cabin-objective",
-        a.cabin_objective.map(|c| cabin_name(c.into())),
-        cabin_name(ctx.scenario.cabin_objective),
+        a.cabin_objective.map(|c| CabinObjective::from(c).name()),
+        ctx.scenario.cabin_objective.name(),
     )?;
     if let Some((flag, value)) = a.scenarios.first_given() {
         let stored = match &ctx.robust {

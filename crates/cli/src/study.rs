@@ -3,6 +3,7 @@
 
 use crate::common::TruckArgs;
 use crate::error::Result;
+use crate::options::CabinChoice;
 use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
 use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -46,6 +47,11 @@ pub struct Args {
     /// a range A-B or a list; default 20 seeds from 1001).
     #[arg(long, value_name = "SEEDS")]
     holdout_seeds: Option<String>,
+    /// Objective 1: `unweighted` RMS at the cabin CG (the paper's),
+    /// `weighted` (ISO 2631-1 Wk a_w at the seat) or `a_v` (the ISO 2631-1
+    /// three-axis vector sum at the seat).
+    #[arg(long, value_enum)]
+    cabin_objective: Option<CabinChoice>,
     /// Also write PNG copies of the figures.
     #[arg(long)]
     png: bool,
@@ -77,13 +83,14 @@ fn install_interrupt_handler() {
     });
 }
 
-/// A bar over the stages: validation, each generation, R and O, report.
+/// A bar over the stages: validation, each generation, R and O, the
+/// exposure map, report.
 struct Bar(ProgressBar);
 
 impl StudyObserver for Bar {
     fn stage(&mut self, stage: Stage) {
         // The stage before is done (the generations count themselves).
-        if matches!(stage, Stage::Optimisation | Stage::Report) {
+        if matches!(stage, Stage::Optimisation | Stage::Exposure | Stage::Report) {
             self.0.inc(1);
         }
         self.0.set_message(stage.label());
@@ -132,6 +139,13 @@ fn check_resume_options(a: &Args, truck: &TruckArgs, cp: &Checkpoint) -> Result<
         })?;
     same_truck(&dir, truck, Some(&ctx.truck_toml))?;
     same(&dir, "--road-seed", a.road_seed, ctx.scenario.road_seed)?;
+    same(
+        &dir,
+        "--cabin-objective",
+        a.cabin_objective
+            .map(|c| haulride::suspension::CabinObjective::from(c).name()),
+        ctx.scenario.cabin_objective.name(),
+    )?;
     if a.robust {
         let stored_robust = ctx.robust.as_ref().map(|r| &r.set);
         let wanted = haulride::paper::pipeline::robust_study_spec();
@@ -179,6 +193,7 @@ pub fn run(a: Args) -> Result<()> {
     settings.seed = a.seed.unwrap_or(1);
     settings.road_seed = a.road_seed.unwrap_or(1);
     settings.png = a.png;
+    settings.cabin_objective = a.cabin_objective.unwrap_or(CabinChoice::Unweighted).into();
     if a.robust {
         settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
     }
@@ -224,8 +239,8 @@ pub fn run(a: Args) -> Result<()> {
             a.out.display()
         );
     }
-    // Validation, the generations, R and O, the report.
-    let bar = ProgressBar::new(settings.gens as u64 + 3);
+    // Validation, the generations, R and O, the exposure map, the report.
+    let bar = ProgressBar::new(settings.gens as u64 + 4);
     if a.quiet {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }

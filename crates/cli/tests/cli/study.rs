@@ -71,7 +71,7 @@ fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
 }
 
 /// Each figure and the texts its axes must carry.
-const FIGURES: [(&str, &[&str]); 9] = [
+const FIGURES: [(&str, &[&str]); 10] = [
     (
         "road_profiles",
         &["Time [s]", "Road height [mm]", "left track"],
@@ -140,6 +140,19 @@ const FIGURES: [(&str, &[&str]); 9] = [
             "Oil force [kN]",
         ],
     ),
+    (
+        "exposure_map",
+        &[
+            "speed",
+            "road level",
+            "hours",
+            "design R, empty",
+            "design O, loaded",
+            "class C",
+            "class F",
+            "40 km/h",
+        ],
+    ),
 ];
 
 /// Decimals of Table 4's rows (as keypoints.md writes them).
@@ -188,6 +201,8 @@ fn quick_study_end_to_end_and_report_rebuild() {
         "optimize/keypoints.md",
         "optimize/run.json",
         "optimize/checkpoint.json",
+        "exposure/sweep.json",
+        "exposure/sweep.csv",
     ] {
         let p = dir.join(f);
         assert!(
@@ -280,6 +295,24 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert!(wbv
         .iter()
         .all(|r| r[7].contains("caution zone") && r[8].contains("caution zone")));
+    // ... and their three seat axes, as wbv.json holds them.
+    let saved = json(&dir.join("wbv.json"));
+    let axes = table_rows(&html, "three seat axes");
+    assert_eq!(axes.len(), 4);
+    for (row, w) in axes.iter().zip(saved.as_array().unwrap()) {
+        let a = &w["seat_axes"];
+        assert_eq!(row[0], w["point"].as_str().unwrap());
+        assert_eq!(row[5], format!("{:.3}", a["a_v_mps2"].as_f64().unwrap()));
+        assert_eq!(row[6], a["dominant_axis"].as_str().unwrap());
+        assert_eq!(row[8], format!("{:.2}", a["vdv_mps1_75"].as_f64().unwrap()));
+        let a_w: Vec<f64> = (0..3).map(|i| a["a_w_mps2"][i].as_f64().unwrap()).collect();
+        // a_v is the vector sum of the axes with k = 1.4, 1.4, 1.
+        let v = ((1.4 * a_w[0]).powi(2) + (1.4 * a_w[1]).powi(2) + a_w[2].powi(2)).sqrt();
+        assert!((v / a["a_v_mps2"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+        assert_eq!(a_w[2], w["a_w_mps2"].as_f64().unwrap(), "z is the Wk a_w");
+    }
+
+    exposure_map_matches_its_sweep(&html, &dir);
 
     // `report --from` rebuilds the same report and figures.
     let svg_before = read(&dir.join("figures/pareto_front.svg"));
@@ -345,6 +378,164 @@ fn quick_study_end_to_end_and_report_rebuild() {
     std::fs::write(&archive, rows).unwrap();
     let (code, _, err) = haulride(&["report", "--from", d]);
     assert_eq!(code, 0, "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The HTML text of a statement as the report escapes it.
+fn html_text(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&#39;")
+}
+
+/// The report's exposure map against `exposure/sweep.json`: the default
+/// grid for R and the study's own O, the table cell by cell, and the 8 h
+/// and 12 h statements recomputed from the cells; one cell against
+/// `haulride sweep` itself.
+fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
+    assert!(html.contains("<h2>Exposure map</h2>"), "the section exists");
+    let x = json(&dir.join("exposure/sweep.json"));
+    assert_eq!(x["seeds"], serde_json::json!([1, 2, 3]));
+    assert_eq!(x["duration_s"], 60.0);
+    let cells = x["cells"].as_array().unwrap();
+    let (classes, speeds) = (["C", "D", "E", "F"], [10.0, 20.0, 30.0, 40.0]);
+    assert_eq!(cells.len(), 2 * 2 * 4 * 4, "R and O, empty and loaded");
+    let cell = |d: &str, load: &str, class: &str, v: f64| {
+        cells
+            .iter()
+            .find(|c| {
+                c["design"] == d
+                    && c["load"] == load
+                    && c["road"] == format!("class {class}")
+                    && c["speed_kmh"] == v
+            })
+            .unwrap_or_else(|| panic!("cell {d} {load} {class} {v}"))
+    };
+    let hours = |c: &serde_json::Value| c["hours_to_hgcz_lower"].as_f64().unwrap();
+
+    // The table: one row per design, load and class, one column per speed.
+    let rows = table_rows(html, "Exposure map");
+    assert_eq!(rows.len(), 16);
+    let mut i = 0;
+    for d in ["R", "O"] {
+        for load in ["empty", "loaded"] {
+            for class in classes {
+                let row = &rows[i];
+                i += 1;
+                assert_eq!(row[..3], [d, load, &format!("class {class}")]);
+                for (j, v) in speeds.iter().enumerate() {
+                    assert_eq!(
+                        row[3 + j],
+                        format!("{:.2}", hours(cell(d, load, class, *v)))
+                    );
+                }
+            }
+        }
+    }
+
+    // The statements: recomputed from the cells.
+    for shift in [8.0, 12.0] {
+        for d in ["R", "O"] {
+            for load in ["empty", "loaded"] {
+                let fits: Vec<String> = classes
+                    .iter()
+                    .filter_map(|class| {
+                        let v: Vec<String> = speeds
+                            .iter()
+                            .filter(|&&v| hours(cell(d, load, class, v)) >= shift)
+                            .map(|v| v.to_string())
+                            .collect();
+                        (!v.is_empty()).then(|| format!("class {class} at {} km/h", v.join(", ")))
+                    })
+                    .collect();
+                let where_ = if fits.is_empty() {
+                    "on no road level and speed of the map".to_string()
+                } else {
+                    format!("on {}", fits.join("; "))
+                };
+                let sentence = format!(
+                    "Design {d}, {load}: an {shift} h shift stays below the caution zone {where_}."
+                )
+                .replace("an 12", "a 12");
+                assert!(
+                    html.contains(&html_text(&sentence)),
+                    "the report states {sentence:?}"
+                );
+            }
+        }
+    }
+    // Class C at 10 km/h holds a longer shift than class F at 40 km/h.
+    assert!(hours(cell("R", "empty", "C", 10.0)) > hours(cell("R", "empty", "F", 40.0)));
+
+    // The study's O is its own key point: `haulride sweep` with the
+    // study's keypoints and the optimisation's bump stops gives the same
+    // cell.
+    let kp = dir.join("optimize/keypoints.json");
+    let (code, out, err) = haulride(&[
+        "sweep",
+        "--keypoints",
+        kp.to_str().unwrap(),
+        "--designs",
+        "O",
+        "--band-stops",
+        "--classes",
+        "D",
+        "--speeds-kmh",
+        "20",
+        "--loads",
+        "loaded",
+        "--out",
+        dir.join("sweep-check").to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let one: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(&one["cells"][0], cell("O", "loaded", "D", 20.0));
+    std::fs::remove_dir_all(dir.join("sweep-check")).unwrap();
+}
+
+/// `study --cabin-objective a_v`: objective 1 of the optimisation is the
+/// seat's three-axis vector sum, which for R is the a_v of the study's two
+/// recorded runs pooled (equal lengths), and the report says so.
+#[test]
+fn study_with_the_a_v_cabin_objective() {
+    let dir = temp_dir("a-v");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "study",
+        "--pop",
+        "8",
+        "--gens",
+        "2",
+        "--cabin-objective",
+        "a_v",
+        "--out",
+        d,
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let meta = json(&dir.join("study.json"));
+    assert_eq!(meta["scenario"]["cabin_objective"], "a_v");
+    let k = json(&dir.join("optimize/keypoints.json"));
+    let r = k["R"]["cabin_accel_rms_mps2"].as_f64().unwrap();
+    let wbv = json(&dir.join("wbv.json"));
+    let a_v: Vec<f64> = wbv
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|w| w["point"] == "R")
+        .map(|w| w["seat_axes"]["a_v_mps2"].as_f64().unwrap())
+        .collect();
+    assert_eq!(a_v.len(), 2);
+    let pooled = ((a_v[0].powi(2) + a_v[1].powi(2)) / 2.0).sqrt();
+    assert!((r / pooled - 1.0).abs() < 1e-9, "{r} vs {pooled}");
+    let html = read(&dir.join("report.html"));
+    assert!(
+        html.contains("(`--cabin-objective a_v`;"),
+        "the report names objective 1"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
