@@ -157,10 +157,10 @@ def evaluate_designs(
 
 def optimize(
     client: Any,
-    road_seeds: Union[int, Iterable[int]] = (1,),
-    pop: int = 400,
-    gens: int = 30,
-    seed: int = 1,
+    road_seeds: Union[int, Iterable[int], None] = None,
+    pop: Optional[int] = None,
+    gens: Optional[int] = None,
+    seed: Optional[int] = None,
     out: Any = "out/optimize",
     resume: Any = None,
     *,
@@ -184,8 +184,11 @@ def optimize(
     objectives aggregated by ``aggregate`` (problem ``suspension-seeds``,
     resumable from Python only).
 
-    ``client=None`` evaluates locally. ``resume=DIR`` continues the run in
-    DIR from its checkpoint (the other settings are then read from it).
+    Defaults for a new run: ``road_seeds=(1,)``, ``pop=400``, ``gens=30``,
+    ``seed=1``. ``client=None`` evaluates locally. ``resume=DIR`` continues
+    the run in DIR from its checkpoint (its settings are read from it): a
+    ``pop``, ``gens``, ``seed`` or ``road_seeds`` given beside it must be
+    the stored one, or ``ValueError`` names both.
     Ctrl-C stops after the current generation with the files written
     (``KeyboardInterrupt``); resume later.
 
@@ -203,14 +206,14 @@ def optimize(
         batch,
         haulride._path(out, "out"),
         haulride._path(resume, "resume"),
-        haulride._seeds(road_seeds),
+        None if road_seeds is None else haulride._seeds(road_seeds),
         aggregate,
         float(cvar_alpha),
         cabin_objective,
         haulride._path(truck, "truck"),
-        int(pop),
-        int(gens),
-        int(seed),
+        None if pop is None else int(pop),
+        None if gens is None else int(gens),
+        None if seed is None else int(seed),
         stop_after_gen,
     )
     if "summary_json" in r:

@@ -104,7 +104,14 @@ def test_optimize_checkpoint_and_resume(cluster, cli, tmp_path):
     a = tmp_path / "a"
     r = hd.optimize(cluster, pop=16, gens=3, seed=8, out=a, chunk_s=0.5, stop_after_gen=2)
     assert not r["finished"] and (a / "checkpoint.json").exists()
-    r = hd.optimize(cluster, resume=a)
+    # Settings beside `resume` must be the stored ones.
+    with pytest.raises(ValueError, match=r"pop = 32 contradicts .* pop = 16"):
+        hd.optimize(cluster, resume=a, pop=32)
+    with pytest.raises(ValueError, match=r"seed = 9 contradicts .* seed = 8"):
+        hd.optimize(cluster, resume=a, seed=9)
+    with pytest.raises(ValueError, match=r"road_seeds = \[3\] contradicts .* road_seeds = \[1\]"):
+        hd.optimize(cluster, resume=a, road_seeds=3)
+    r = hd.optimize(cluster, resume=a, pop=16, gens=3)
     assert r["finished"]
     assert (a / "pareto.csv").read_text() == (ref / "pareto.csv").read_text()
     # Stopped in Python, resumed by the CLI: the checkpoint is the CLI's.

@@ -281,27 +281,59 @@ pub fn optimize<'py>(
     evaluate: Py<PyAny>,
     out: Option<PathBuf>,
     resume: Option<PathBuf>,
-    road_seeds: Vec<u64>,
+    road_seeds: Option<Vec<u64>>,
     aggregate: String,
     cvar_alpha: f64,
     cabin_objective: &str,
     truck: Option<String>,
-    pop: usize,
-    gens: usize,
-    seed: u64,
+    pop: Option<usize>,
+    gens: Option<usize>,
+    seed: Option<u64>,
     stop_after_gen: Option<usize>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let (study, start, dir) = match &resume {
         Some(dir) => {
             let cp = Checkpoint::read(&dir.join("checkpoint.json"))
                 .map_err(|e| value_err(e.to_string()))?;
-            (Study::from_checkpoint(&cp)?, Err(cp), dir.clone())
+            let study = Study::from_checkpoint(&cp)?;
+            // Settings given beside `resume` must be the checkpoint's: a run
+            // is continued, never silently changed.
+            let stored = |name: &str, given: Option<String>, stored: String| match given {
+                Some(g) if g != stored => Err(value_err(format!(
+                    "{name} = {g} contradicts the run in {}, which has {name} = {stored}; \
+                     leave {name} out to continue it, or start a new run in another folder",
+                    dir.display()
+                ))),
+                _ => Ok(()),
+            };
+            stored(
+                "pop",
+                pop.map(|v| v.to_string()),
+                cp.settings.pop.to_string(),
+            )?;
+            stored(
+                "gens",
+                gens.map(|v| v.to_string()),
+                cp.settings.gens.to_string(),
+            )?;
+            stored(
+                "seed",
+                seed.map(|v| v.to_string()),
+                cp.settings.seed.to_string(),
+            )?;
+            stored(
+                "road_seeds",
+                road_seeds.as_ref().map(|v| format!("{v:?}")),
+                format!("{:?}", study.seeds),
+            )?;
+            (study, Err(cp), dir.clone())
         }
         None => {
             let truck = match truck {
                 Some(p) => TruckSource::File(p),
                 None => TruckSource::Preset,
             };
+            let road_seeds = road_seeds.unwrap_or_else(|| vec![1]);
             let margin = stroke_margin_mm(None, road_seeds.len());
             let study = Study::new(
                 truck,
@@ -311,7 +343,8 @@ pub fn optimize<'py>(
                 margin,
             )?;
             let settings =
-                CampaignSettings::new(pop, gens, seed).map_err(|e| value_err(e.to_string()))?;
+                CampaignSettings::new(pop.unwrap_or(400), gens.unwrap_or(30), seed.unwrap_or(1))
+                    .map_err(|e| value_err(e.to_string()))?;
             let dir = out.unwrap_or_else(|| PathBuf::from("out/optimize"));
             (study, Ok(settings), dir)
         }
