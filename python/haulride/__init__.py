@@ -145,9 +145,10 @@ def evaluate_designs(
         ``cvar_alpha`` (the mean of the worst ``(1 - cvar_alpha) n`` seeds,
         a fractional seed counting with its fraction) or the largest. The
         violation is the worst over the seeds, the strokes their envelope.
-    cabin_objective : "unweighted" or "weighted"
+    cabin_objective : "unweighted", "weighted" or "a_v"
         Objective 1: the paper's RMS vertical acceleration at the cabin CG,
-        or the ISO 2631-1 Wk-weighted a_w at the driver seat (m/s^2).
+        the ISO 2631-1 Wk-weighted a_w at the driver seat, or the ISO 2631-1
+        three-axis vector sum a_v at the seat (m/s^2).
     truck : path, optional
         Truck file (TOML); default: the built-in CAT 775 preset.
     threads : int, optional
@@ -155,7 +156,8 @@ def evaluate_designs(
     fast : bool
         False (default): the scalar reference path, bit for bit the numbers
         of ``haulride evaluate``. True: the batched SIMD path of
-        ``haulride optimize`` (agrees to about 1e-12 relative).
+        ``haulride optimize`` (within 1e-9 relative, the tests' bound; in
+        practice bit for bit).
     truck_toml : str, optional
         The truck file's text instead of ``truck``.
     stroke_margin_mm : float, optional
@@ -171,6 +173,11 @@ def evaluate_designs(
         (deg), chassis pitch (deg); ``violation`` (n,): stroke-band violation
         (m), 0 when feasible; ``strokes`` (n, 4): max front, max rear, min
         front, min rear strut stroke (mm), see :data:`STROKE_NAMES`;
+        ``constraint`` (n,): the optimiser's constraint value, as ``haulride
+        optimize`` uses it (the violation, a failed run's penalty instead
+        of inf, plus a penalty for a run beyond the model's small-angle
+        validity), which :class:`haulride.pymoo.SuspensionProblem` passes
+        to pymoo as ``G``;
         ``feasible`` (n,) bool; ``failure``: per design None or why it could
         not be simulated (its ``F`` is then inf and its strokes NaN).
 

@@ -164,9 +164,9 @@ def optimize(
     out: Any = "out/optimize",
     resume: Any = None,
     *,
-    aggregate: str = "mean",
-    cvar_alpha: float = 0.8,
-    cabin_objective: str = "unweighted",
+    aggregate: Optional[str] = None,
+    cvar_alpha: Optional[float] = None,
+    cabin_objective: Optional[str] = None,
     truck: Any = None,
     chunk_s: float = 5.0,
     threads: Optional[int] = 1,
@@ -185,10 +185,13 @@ def optimize(
     resumable from Python only).
 
     Defaults for a new run: ``road_seeds=(1,)``, ``pop=400``, ``gens=30``,
-    ``seed=1``. ``client=None`` evaluates locally. ``resume=DIR`` continues
-    the run in DIR from its checkpoint (its settings are read from it): a
-    ``pop``, ``gens``, ``seed`` or ``road_seeds`` given beside it must be
-    the stored one, or ``ValueError`` names both.
+    ``seed=1``, ``aggregate="mean"``, ``cvar_alpha=0.8``,
+    ``cabin_objective="unweighted"``, the preset truck. ``client=None``
+    evaluates locally. ``resume=DIR`` continues the run in DIR from its
+    checkpoint (its settings are read from it): any of these settings given
+    beside it must be the stored one, or ``ValueError`` names both. A CLI
+    checkpoint with a training set of scenarios is refused (resume it with
+    ``haulride optimize --resume``).
     Ctrl-C stops after the current generation with the files written
     (``KeyboardInterrupt``); resume later.
 
@@ -208,7 +211,7 @@ def optimize(
         haulride._path(resume, "resume"),
         None if road_seeds is None else haulride._seeds(road_seeds),
         aggregate,
-        float(cvar_alpha),
+        None if cvar_alpha is None else float(cvar_alpha),
         cabin_objective,
         haulride._path(truck, "truck"),
         None if pop is None else int(pop),

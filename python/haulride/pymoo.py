@@ -91,7 +91,9 @@ class SuspensionProblem(Problem):
             r = distributed.evaluate_designs(X, self.client, chunk_s=self.chunk_s, threads=threads, **self.options)
         F = np.where(np.isfinite(r["F"]), r["F"], haulride.FAILED_OBJECTIVE)
         out["F"] = F
-        out["G"] = r["violation"][:, None]
+        # The optimiser's constraint: the violation plus the penalties of
+        # a failed run and of a run beyond the model's validity.
+        out["G"] = r["constraint"][:, None]
         out["strokes"] = r["strokes"]
         out["violation"] = r["violation"]
 

@@ -111,6 +111,10 @@ def test_optimize_checkpoint_and_resume(cluster, cli, tmp_path):
         hd.optimize(cluster, resume=a, seed=9)
     with pytest.raises(ValueError, match=r"road_seeds = \[3\] contradicts .* road_seeds = \[1\]"):
         hd.optimize(cluster, resume=a, road_seeds=3)
+    with pytest.raises(ValueError, match=r"cabin_objective = a_v contradicts .* cabin_objective = unweighted"):
+        hd.optimize(cluster, resume=a, cabin_objective="a_v")
+    with pytest.raises(ValueError, match=r"aggregate = worst contradicts"):
+        hd.optimize(cluster, resume=a, aggregate="worst")
     r = hd.optimize(cluster, resume=a, pop=16, gens=3)
     assert r["finished"]
     assert (a / "pareto.csv").read_text() == (ref / "pareto.csv").read_text()
@@ -119,3 +123,9 @@ def test_optimize_checkpoint_and_resume(cluster, cli, tmp_path):
     hd.optimize(None, pop=16, gens=3, seed=8, out=b, stop_after_gen=2)
     cli("optimize", "--resume", b, "--quiet")
     assert (b / "pareto.csv").read_text() == (ref / "pareto.csv").read_text()
+    # A CLI run on a training set of roads is a problem the Python
+    # optimiser cannot rebuild: refused, not continued as another problem.
+    c = tmp_path / "c"
+    cli("optimize", "--pop", 8, "--gens", 2, "--road-seeds", 2, "--holdout-seeds", "1001,1002", "--out", c, "--quiet")
+    with pytest.raises(ValueError, match=r"haulride optimize --resume"):
+        hd.optimize(None, resume=c)

@@ -83,6 +83,18 @@ def test_threads_do_not_change_the_numbers():
         np.testing.assert_array_equal(a[k], c[k])
 
 
+def test_constraint_is_the_optimisers_violation():
+    X = designs(4, seed=13)
+    r = haulride.evaluate_designs(X)
+    # Inside the model's validity and simulated: the constraint is the
+    # stroke-band violation itself.
+    ok = np.isfinite(r["violation"]) & (np.abs(r["F"][:, 1:]) < 10.0 / 3.0).all(axis=1)
+    assert ok.any()
+    np.testing.assert_array_equal(r["constraint"][ok], r["violation"][ok])
+    assert np.all(np.isfinite(r["constraint"]))
+    assert np.all(r["constraint"][np.isfinite(r["violation"])] >= r["violation"][np.isfinite(r["violation"])])
+
+
 def test_fast_path_agrees_with_the_reference_path():
     X = designs(5, seed=9)
     a = haulride.evaluate_designs(X)

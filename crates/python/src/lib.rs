@@ -76,11 +76,18 @@ pub(crate) fn outcomes_dict<'py>(
     let f = Array2::from_shape_fn((n, 3), |(i, j)| outs[i].objectives[j]);
     let s = Array2::from_shape_fn((n, 4), |(i, j)| outs[i].strokes_mm[j]);
     let v: Vec<f64> = outs.iter().map(|o| o.violation).collect();
+    // The optimiser's constraint, converted exactly as `haulride optimize`
+    // converts an outcome (a failed run's penalty, the validity penalty).
+    let constraint: Vec<f64> = outs
+        .iter()
+        .map(|o| haulride::suspension::SuspensionProblem::to_evaluation(o).violation)
+        .collect();
     let feasible: Vec<bool> = outs.iter().map(|o| o.feasible()).collect();
     let failure: Vec<Option<String>> = outs.iter().map(|o| o.failure.clone()).collect();
     let d = PyDict::new(py);
     d.set_item("F", f.into_pyarray(py))?;
     d.set_item("violation", PyArray1::from_vec(py, v))?;
+    d.set_item("constraint", PyArray1::from_vec(py, constraint))?;
     d.set_item("strokes", s.into_pyarray(py))?;
     d.set_item("feasible", PyArray1::from_vec(py, feasible))?;
     d.set_item("failure", failure)?;

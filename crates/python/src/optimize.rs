@@ -180,6 +180,23 @@ impl Study {
         };
         let ctx: StudyContext = serde_json::from_value(ctx_value)
             .map_err(|e| value_err(format!("the checkpoint's context is unreadable: {e}")))?;
+        // The Python optimiser rebuilds a study from its road seeds, cabin
+        // objective and aggregation only: a CLI run with a training set
+        // (`--road-seeds`, `--scenarios`) or another scenario would continue
+        // as a different problem, so it is left to the CLI.
+        let plain = TuningScenario {
+            road_seed: ctx.scenario.road_seed,
+            cabin_objective: ctx.scenario.cabin_objective,
+            ..TuningScenario::default()
+        };
+        if ctx.robust.is_some() || ctx.scenario != plain {
+            return Err(value_err(
+                "this checkpoint was written by `haulride optimize` with a training set of \
+                 scenarios (--road-seeds, --scenarios) or a scenario other than the paper's; \
+                 the Python optimiser cannot continue it as the same problem: resume it with \
+                 `haulride optimize --resume DIR`",
+            ));
+        }
         let seeds = seeds.unwrap_or(vec![ctx.scenario.road_seed]);
         let cabin = ctx.scenario.cabin_objective.name();
         let truck = TruckSource::Text(ctx.truck_toml, "checkpoint truck".into());
@@ -282,9 +299,9 @@ pub fn optimize<'py>(
     out: Option<PathBuf>,
     resume: Option<PathBuf>,
     road_seeds: Option<Vec<u64>>,
-    aggregate: String,
-    cvar_alpha: f64,
-    cabin_objective: &str,
+    aggregate: Option<String>,
+    cvar_alpha: Option<f64>,
+    cabin_objective: Option<String>,
     truck: Option<String>,
     pop: Option<usize>,
     gens: Option<usize>,
@@ -326,6 +343,38 @@ pub fn optimize<'py>(
                 road_seeds.as_ref().map(|v| format!("{v:?}")),
                 format!("{:?}", study.seeds),
             )?;
+            stored("aggregate", aggregate.clone(), study.aggregate.0.clone())?;
+            stored(
+                "cvar_alpha",
+                cvar_alpha.map(|v| v.to_string()),
+                study.aggregate.1.to_string(),
+            )?;
+            stored(
+                "cabin_objective",
+                cabin_objective
+                    .as_deref()
+                    .map(|c| crate::cabin(c).map(|c| c.name().to_string()))
+                    .transpose()?,
+                study
+                    .study
+                    .problem
+                    .evaluator
+                    .scenario
+                    .cabin_objective
+                    .name()
+                    .to_string(),
+            )?;
+            if let Some(path) = &truck {
+                let (_, given) = TruckSource::File(path.clone()).load().map_err(py_err)?;
+                let (_, stored_text) = study.truck.load().map_err(py_err)?;
+                if given != stored_text {
+                    return Err(value_err(format!(
+                        "truck = {path} differs from the truck the run in {} was made with; \
+                         leave truck out to continue it",
+                        dir.display()
+                    )));
+                }
+            }
             (study, Err(cp), dir.clone())
         }
         None => {
@@ -338,8 +387,11 @@ pub fn optimize<'py>(
             let study = Study::new(
                 truck,
                 road_seeds,
-                (aggregate, cvar_alpha),
-                cabin_objective,
+                (
+                    aggregate.unwrap_or_else(|| "mean".into()),
+                    cvar_alpha.unwrap_or(0.8),
+                ),
+                cabin_objective.as_deref().unwrap_or("unweighted"),
                 margin,
             )?;
             let settings =

@@ -169,6 +169,12 @@ pub struct Checkpoint {
 /// Current checkpoint format: 3 added [`CheckpointDigests`]. Format 2
 /// (without digests) is refused with a message saying so: its integrity
 /// cannot be checked.
+///
+/// The digests are taken over the typed settings and state written out
+/// again, so a field added to them (even one with a serde default) changes
+/// the digest of every older checkpoint: such a change must raise this
+/// number, so that older files are refused as "of another format", not
+/// as "edited".
 pub const CHECKPOINT_FORMAT: u32 = 3;
 
 /// Integrity digests of a checkpoint, each FNV-1a 64
