@@ -104,7 +104,27 @@ impl ScenarioArgs {
         let set = match set {
             Some(s) => s,
             None if margin > 0.0 => ScenarioSet::from_tuning(base, vec![base.road_seed]),
-            None => return Ok(None),
+            None => {
+                // One road: nothing to aggregate or race; the options would
+                // be silently without effect.
+                if let Some(a) = &self.aggregate {
+                    return Err(Error::invalid(
+                        "command line",
+                        "--aggregate",
+                        a.0.label(),
+                        "applies only to several scenarios: give --road-seeds or --scenarios",
+                    ));
+                }
+                if self.no_racing {
+                    return Err(Error::invalid(
+                        "command line",
+                        "--no-racing",
+                        "given",
+                        "applies only to several scenarios: give --road-seeds or --scenarios",
+                    ));
+                }
+                return Ok(None);
+            }
         };
         Ok(Some(RobustSpec {
             set,

@@ -140,6 +140,42 @@ fn robust_run_resumes_byte_for_byte_and_ignores_the_thread_count() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
+/// On the one road of `--road-seed` there is nothing to aggregate or race:
+/// the options are refused instead of silently having no effect.
+#[test]
+fn aggregation_options_without_several_roads_are_refused() {
+    let dir = fresh_dir("one-road-aggregate");
+    let d = dir.to_str().unwrap();
+    for args in [
+        &[
+            "optimize",
+            "--aggregate",
+            "worst",
+            "--pop",
+            "8",
+            "--gens",
+            "2",
+            "--out",
+            d,
+        ][..],
+        &[
+            "optimize",
+            "--no-racing",
+            "--pop",
+            "8",
+            "--gens",
+            "2",
+            "--out",
+            d,
+        ][..],
+    ] {
+        let (code, _, err) = haulride(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains("applies only to several scenarios"), "{err}");
+        assert!(err.contains(args[1]), "{err}");
+    }
+}
+
 #[test]
 fn eval_batch_writes_one_row_per_design_and_names_bad_cells() {
     let dir = empty_dir("eval-batch");
