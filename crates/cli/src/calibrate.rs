@@ -11,7 +11,6 @@ use haulride::calibrate::{
 use haulride::error::Error;
 use haulride::input::truck::TruckSpec;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Options of `calibrate`.
 #[derive(clap::Args, Debug)]
@@ -41,18 +40,6 @@ pub struct Args {
     /// Stop as if interrupted after this iteration (for testing resume).
     #[arg(long, hide = true)]
     stop_after: Option<usize>,
-}
-
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-fn install_interrupt_handler() {
-    let _ = ctrlc::set_handler(|| {
-        if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
-            std::process::exit(130);
-        }
-        errln!("\ninterrupt: finishing this iteration and writing a checkpoint (Ctrl-C again to stop at once)");
-    });
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -97,7 +84,7 @@ pub fn run(a: Args) -> Result<()> {
             (c, a.out.clone())
         }
     };
-    install_interrupt_handler();
+    crate::common::install_interrupt_handler("iteration");
     let total = cal.state.total_iterations() as u64;
     let bar = crate::progress::bar(total, a.quiet);
     let stop_after = a.stop_after;
@@ -108,7 +95,7 @@ pub fn run(a: Args) -> Result<()> {
             "{} {} evals, cost {:.3e}",
             p.row.stage, p.row.evaluations, p.row.best_cost
         ));
-        if INTERRUPTED.load(Ordering::SeqCst) || stop_after.is_some_and(|s| p.iteration >= s) {
+        if crate::common::interrupted() || stop_after.is_some_and(|s| p.iteration >= s) {
             Flow::Stop
         } else {
             Flow::Continue

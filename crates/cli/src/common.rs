@@ -263,3 +263,28 @@ impl AxesJson {
         }
     }
 }
+
+/// Set by the first Ctrl-C (or SIGTERM) once [`install_interrupt_handler`]
+/// ran: long runs stop at the end of their current step.
+static INTERRUPTED: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Whether the run was asked to stop.
+pub fn interrupted() -> bool {
+    INTERRUPTED.load(std::sync::atomic::Ordering::SeqCst)
+}
+
+/// Installs the handler of a resumable run: the first Ctrl-C asks the run
+/// to finish its current `step` ("generation", "iteration") and write a
+/// checkpoint; a second one exits at once (code 130), the last checkpoint
+/// being on disk already.
+pub fn install_interrupt_handler(step: &'static str) {
+    let _ = ctrlc::set_handler(move || {
+        if INTERRUPTED.swap(true, std::sync::atomic::Ordering::SeqCst) {
+            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
+            std::process::exit(130);
+        }
+        errln!(
+            "\ninterrupt: finishing this {step} and writing a checkpoint (Ctrl-C again to stop at once)"
+        );
+    });
+}

@@ -16,7 +16,6 @@ use haulride_optim::runner::{
 };
 use haulride_optim::{by_name, hypervolume, igd, Problem, TestProblem, TEST_PROBLEM_NAMES};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Default population of the suspension problem (the paper's).
 pub(super) const SUSPENSION_POPULATION: usize = 400;
@@ -82,19 +81,6 @@ pub struct Args {
     /// Stop as if interrupted after this generation (for testing resume).
     #[arg(long, hide = true)]
     stop_after_gen: Option<usize>,
-}
-
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-fn install_interrupt_handler() {
-    let _ = ctrlc::set_handler(|| {
-        if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            // Second Ctrl-C: the last checkpoint is on disk already.
-            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
-            std::process::exit(130);
-        }
-        errln!("\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)");
-    });
 }
 
 /// The problem being optimised.
@@ -324,7 +310,7 @@ pub fn run(a: Args) -> Result<()> {
     )?;
     // Ctrl-C and SIGTERM stop the run at the next generation, the initial
     // population's included.
-    install_interrupt_handler();
+    crate::common::install_interrupt_handler("generation");
     let (target, dir, checkpoint) = match &a.resume {
         Some(dir) => {
             let cp = Checkpoint::read(&dir.join("checkpoint.json"))?;
@@ -401,7 +387,7 @@ pub fn run(a: Args) -> Result<()> {
             h.front_size
         ));
         let stop_here = stop_after.is_some_and(|g| h.generation >= g);
-        if INTERRUPTED.load(Ordering::SeqCst) || stop_here {
+        if crate::common::interrupted() || stop_here {
             Flow::Stop
         } else {
             Flow::Continue

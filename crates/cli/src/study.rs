@@ -8,7 +8,6 @@ use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
 use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Options of `study`.
 #[derive(clap::Args, Debug)]
@@ -69,20 +68,6 @@ pub struct Args {
     quiet: bool,
 }
 
-static INTERRUPTED: AtomicBool = AtomicBool::new(false);
-
-fn install_interrupt_handler() {
-    let _ = ctrlc::set_handler(|| {
-        if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            errln!("\ninterrupted again: stopping now; resume from the last checkpoint");
-            std::process::exit(130);
-        }
-        errln!(
-            "\ninterrupt: finishing this generation and writing a checkpoint (Ctrl-C again to stop at once)"
-        );
-    });
-}
-
 /// A bar over the stages: validation, each generation, R and O, the
 /// exposure map, report.
 struct Bar(ProgressBar);
@@ -105,7 +90,7 @@ impl StudyObserver for Bar {
             row.feasible_fraction * 100.0,
             row.front_size
         ));
-        if INTERRUPTED.load(Ordering::SeqCst) {
+        if crate::common::interrupted() {
             Flow::Stop
         } else {
             Flow::Continue
@@ -180,7 +165,7 @@ pub fn run(a: Args) -> Result<()> {
     // before anything is computed; Ctrl-C and SIGTERM are handled from here
     // on, the validation and the initial population included.
     let lock = crate::common::claim_output(&a.out, a.resume, a.force)?;
-    install_interrupt_handler();
+    crate::common::install_interrupt_handler("generation");
     let truck_args = TruckArgs {
         truck: a.truck.clone(),
         design: None,
