@@ -65,48 +65,67 @@ impl Default for Nsga2Config {
 impl Nsga2Config {
     /// Checks every field; the error names the first bad one.
     pub fn validate(&self) -> Result<(), OptimError> {
-        let bad = |field, value: String, allowed| {
-            Err(OptimError::InvalidConfig {
-                field,
-                value,
-                allowed,
-            })
-        };
-        if self.pop_size < 4 {
-            return bad("pop_size", self.pop_size.to_string(), "at least 4");
-        }
-        if !(self.eta_c.is_finite() && self.eta_c > 0.0) {
-            return bad("eta_c", self.eta_c.to_string(), "a finite number > 0");
-        }
-        if !(self.eta_m.is_finite() && self.eta_m > 0.0) {
-            return bad("eta_m", self.eta_m.to_string(), "a finite number > 0");
-        }
-        if !(0.0..=1.0).contains(&self.p_c) {
-            return bad("p_c", self.p_c.to_string(), "a probability in [0, 1]");
-        }
+        check_variation(self.pop_size, self.eta_c, self.p_c, self.eta_m, self.p_m)?;
         if !(0.0..=1.0).contains(&self.p_mutate_child) {
-            return bad(
-                "p_mutate_child",
-                self.p_mutate_child.to_string(),
-                "a probability in [0, 1]",
-            );
-        }
-        if let Some(p_m) = self.p_m {
-            if !(0.0..=1.0).contains(&p_m) {
-                return bad(
-                    "p_m",
-                    p_m.to_string(),
-                    "a probability in [0, 1] (or unset for 1/n_var)",
-                );
-            }
+            return Err(OptimError::InvalidConfig {
+                field: "p_mutate_child",
+                value: self.p_mutate_child.to_string(),
+                allowed: "a probability in [0, 1]",
+            });
         }
         Ok(())
     }
 
     /// The mutation probability for a problem with `n_var` variables.
     pub fn mutation_probability(&self, n_var: usize) -> f64 {
-        self.p_m.unwrap_or(1.0 / n_var.max(1) as f64)
+        per_variable_mutation(self.p_m, n_var)
     }
+}
+
+/// The per-variable mutation probability: `p_m`, or `1/n_var` when unset
+/// (Deb et al. 2002, Section V).
+pub(crate) fn per_variable_mutation(p_m: Option<f64>, n_var: usize) -> f64 {
+    p_m.unwrap_or(1.0 / n_var.max(1) as f64)
+}
+
+/// Checks the settings NSGA-II and NSGA-III share (population, SBX and
+/// polynomial mutation); the error names the first bad field.
+pub(crate) fn check_variation(
+    pop_size: usize,
+    eta_c: f64,
+    p_c: f64,
+    eta_m: f64,
+    p_m: Option<f64>,
+) -> Result<(), OptimError> {
+    let bad = |field, value: String, allowed| {
+        Err(OptimError::InvalidConfig {
+            field,
+            value,
+            allowed,
+        })
+    };
+    if pop_size < 4 {
+        return bad("pop_size", pop_size.to_string(), "at least 4");
+    }
+    if !(eta_c.is_finite() && eta_c > 0.0) {
+        return bad("eta_c", eta_c.to_string(), "a finite number > 0");
+    }
+    if !(eta_m.is_finite() && eta_m > 0.0) {
+        return bad("eta_m", eta_m.to_string(), "a finite number > 0");
+    }
+    if !(0.0..=1.0).contains(&p_c) {
+        return bad("p_c", p_c.to_string(), "a probability in [0, 1]");
+    }
+    if let Some(p_m) = p_m {
+        if !(0.0..=1.0).contains(&p_m) {
+            return bad(
+                "p_m",
+                p_m.to_string(),
+                "a probability in [0, 1] (or unset for 1/n_var)",
+            );
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -18,7 +18,7 @@ use super::problem::{
 use super::selection::{tournament_selection, Contestants};
 use super::state::{GenerationRecord, Nsga2State};
 use super::survival::{rank_and_crowding, rank_and_crowding_survival};
-use crate::algorithm::{Algorithm, PopulationState};
+use crate::algorithm::Algorithm;
 use crate::rng::Rng;
 
 /// The NSGA-II algorithm with a validated configuration.
@@ -176,13 +176,7 @@ impl Algorithm for Nsga2 {
         state.rng = rng;
         state.generation += 1;
         state.n_evaluations += offspring.len();
-        Ok(GenerationRecord {
-            generation: state.generation,
-            offspring,
-            n_evaluations: state.n_evaluations,
-            feasible_fraction: state.feasible_fraction(),
-            first_front_size: state.first_front_size(),
-        })
+        Ok(GenerationRecord::after(&*state, offspring))
     }
 }
 

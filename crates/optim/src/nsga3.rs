@@ -9,6 +9,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::config::{check_variation, per_variable_mutation};
 use super::crossover::SimulatedBinaryCrossover;
 use super::error::OptimError;
 use super::individual::Individual;
@@ -68,36 +69,13 @@ impl Default for Nsga3Config {
 impl Nsga3Config {
     /// Checks every field that does not depend on the problem.
     pub fn validate(&self) -> Result<(), OptimError> {
-        let bad = |field, value: String, allowed| {
-            Err(OptimError::InvalidConfig {
-                field,
-                value,
-                allowed,
-            })
-        };
-        if self.pop_size < 4 {
-            return bad("pop_size", self.pop_size.to_string(), "at least 4");
-        }
+        check_variation(self.pop_size, self.eta_c, self.p_c, self.eta_m, self.p_m)?;
         if self.partitions == Some(0) {
-            return bad("partitions", "0".into(), "at least 1 (or unset)");
-        }
-        if !(self.eta_c.is_finite() && self.eta_c > 0.0) {
-            return bad("eta_c", self.eta_c.to_string(), "a finite number > 0");
-        }
-        if !(self.eta_m.is_finite() && self.eta_m > 0.0) {
-            return bad("eta_m", self.eta_m.to_string(), "a finite number > 0");
-        }
-        if !(0.0..=1.0).contains(&self.p_c) {
-            return bad("p_c", self.p_c.to_string(), "a probability in [0, 1]");
-        }
-        if let Some(p_m) = self.p_m {
-            if !(0.0..=1.0).contains(&p_m) {
-                return bad(
-                    "p_m",
-                    p_m.to_string(),
-                    "a probability in [0, 1] (or unset for 1/n_var)",
-                );
-            }
+            return Err(OptimError::InvalidConfig {
+                field: "partitions",
+                value: "0".into(),
+                allowed: "at least 1 (or unset)",
+            });
         }
         Ok(())
     }
@@ -251,7 +229,7 @@ impl Algorithm for Nsga3 {
         };
         let mutation = PolynomialMutation {
             eta: self.config.eta_m,
-            probability: self.config.p_m.unwrap_or(1.0 / bounds.len() as f64),
+            probability: per_variable_mutation(self.config.p_m, bounds.len()),
         };
         let pop = &state.population;
         let select = |missing: usize, rng: &mut Rng| {
@@ -282,13 +260,7 @@ impl Algorithm for Nsga3 {
         state.rng = rng;
         state.generation += 1;
         state.n_evaluations += offspring.len();
-        Ok(GenerationRecord {
-            generation: state.generation,
-            offspring,
-            n_evaluations: state.n_evaluations,
-            feasible_fraction: state.feasible_fraction(),
-            first_front_size: state.first_front_size(),
-        })
+        Ok(GenerationRecord::after(&*state, offspring))
     }
 }
 

@@ -69,9 +69,16 @@ impl GenerationRecord {
     /// initial evaluations (use it to log them; [`crate::minimize`] passes
     /// it to the observer).
     pub fn initial<S: PopulationState>(state: &S) -> Self {
+        Self::after(state, state.population().to_vec())
+    }
+
+    /// The record of the generation that evaluated `offspring` and left
+    /// `state` (after survival, its generation and evaluation count
+    /// already advanced).
+    pub fn after<S: PopulationState>(state: &S, offspring: Vec<Individual>) -> Self {
         GenerationRecord {
             generation: state.generation(),
-            offspring: state.population().to_vec(),
+            offspring,
             n_evaluations: state.n_evaluations(),
             feasible_fraction: state.feasible_fraction(),
             first_front_size: state.first_front_size(),
