@@ -31,10 +31,31 @@
 use crate::comfort::triaxial::{evaluate_triaxial, K_HEALTH};
 use crate::comfort::{ExposureSettings, TriaxialEvaluation};
 use crate::error::Result;
+use crate::lanes::Lanes;
 use crate::sim::TimeSeries;
 
 /// Gravity (m/s^2), docs/model.md Section 1.
 pub const G: f64 = 9.81;
+
+/// Fore-aft and lateral seat acceleration `[a_x, a_y]` (the formulas
+/// above) from the manoeuvre's `[a_x,man, a_y,man]`, the cabin's pitch and
+/// roll about their static values and their accelerations, for a seat
+/// `h_s` above the cabin CG; per lane, for the recorded run (`f64`) and the
+/// optimiser's on-the-fly three-axis objective alike.
+#[inline(always)]
+pub fn horizontal_seat_accel<V: Lanes>(
+    manoeuvre: [f64; 2],
+    theta: V,
+    phi: V,
+    theta_dd: V,
+    phi_dd: V,
+    h_s: f64,
+) -> [V; 2] {
+    [
+        V::splat(manoeuvre[0]) - theta_dd * h_s + theta * G,
+        V::splat(manoeuvre[1]) - phi_dd * h_s + phi * G,
+    ]
+}
 
 /// The three seat accelerations of a run at the full integration rate.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,8 +80,9 @@ impl SeatAxes {
         let mut y = Vec::with_capacity(n);
         for (r, m) in series.cabin_rotation.iter().zip(&series.manoeuvre_full) {
             let [phi, theta, phi_dd, theta_dd] = *r;
-            x.push(m[0] - h * theta_dd + G * theta);
-            y.push(m[1] - h * phi_dd + G * phi);
+            let [ax, ay] = horizontal_seat_accel([m[0], m[1]], theta, phi, theta_dd, phi_dd, h);
+            x.push(ax);
+            y.push(ay);
         }
         SeatAxes {
             fs_hz: series.full_rate_hz,

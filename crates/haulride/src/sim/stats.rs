@@ -8,7 +8,7 @@
 
 use super::rk4::{LaneObserver, LaneStep, StageInput};
 use crate::comfort::WeightingFilter;
-use crate::exposure::seat::G;
+use crate::exposure::seat::horizontal_seat_accel;
 use crate::lanes::{Lanes, MAX_LANES};
 use crate::model::{N_DOF, N_STATE};
 
@@ -441,10 +441,14 @@ impl<V: Lanes, I: StageInput, const FULL: bool> LaneObserver<V, I> for LaneStats
                 // The fore-aft and lateral seat accelerations of
                 // `exposure::SeatAxes`, angles about the static ones.
                 let m = s.input.inertial();
-                let theta = s.state[2] - self.q_static[2];
-                let phi = s.state[1] - self.q_static[1];
-                let ax = V::splat(m.a_x) - a[2] * h.seat_z_m + theta * G;
-                let ay = V::splat(m.a_y) - a[1] * h.seat_z_m + phi * G;
+                let [ax, ay] = horizontal_seat_accel(
+                    [m.a_x, m.a_y],
+                    s.state[2] - self.q_static[2],
+                    s.state[1] - self.q_static[1],
+                    a[2],
+                    a[1],
+                    h.seat_z_m,
+                );
                 let wx = x.wd[0].process(&h.wd, ax);
                 let wy = x.wd[1].process(&h.wd, ay);
                 let sd = x.step[0].process(&h.wd, 1.0);
