@@ -155,27 +155,6 @@ fn evaluate_designs<'py>(
     outcomes_dict(py, &outs)
 }
 
-/// The eight variables' bounds of a truck, as [`Evaluator::bounds`]
-/// gives them (the truck file's `[optimisation]`).
-///
-/// [`Evaluator::bounds`]: haulride::suspension::Evaluator::bounds
-pub(crate) fn spec_bounds(spec: &haulride::input::truck::TruckSpec) -> Vec<(f64, f64)> {
-    let o = &spec.optimisation;
-    [
-        o.P_g0_kpa,
-        o.P_g0_kpa,
-        o.V_g0_l,
-        o.V_g0_l,
-        o.D_ball_mm,
-        o.D_ball_mm,
-        o.D_dv_mm,
-        o.D_dv_mm,
-    ]
-    .iter()
-    .map(|p| (p[0], p[1]))
-    .collect()
-}
-
 /// Why the designs `x` cannot be evaluated for a truck (shape, NaN, out of
 /// bounds, naming the row and the design key), or `None`.
 #[pyfunction]
@@ -187,7 +166,7 @@ fn check_designs(
 ) -> PyResult<Option<String>> {
     let xs = design_rows(&x)?;
     let (spec, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
-    Ok(evaluate::check_designs(&xs, &spec_bounds(&spec)).err())
+    Ok(evaluate::check_designs(&xs, &spec.optimisation.design_bounds()).err())
 }
 
 /// Bounds `(8, 2)` and reference design `(8,)` as NumPy arrays.
@@ -203,7 +182,7 @@ fn truck_design_space<'py>(
     truck_toml: Option<String>,
 ) -> PyResult<DesignSpace<'py>> {
     let (spec, _) = truck_source(truck, truck_toml)?.load().map_err(py_err)?;
-    let bounds = spec_bounds(&spec);
+    let bounds = spec.optimisation.design_bounds();
     let b = Array2::from_shape_fn(
         (8, 2),
         |(i, j)| if j == 0 { bounds[i].0 } else { bounds[i].1 },

@@ -216,18 +216,7 @@ impl Evaluator {
 
     /// Bounds of the eight variables (truck file's `[optimisation]`).
     pub fn bounds(&self) -> Vec<(f64, f64)> {
-        let o = &self.truck.optimisation;
-        let pairs = [
-            o.P_g0_kpa,
-            o.P_g0_kpa,
-            o.V_g0_l,
-            o.V_g0_l,
-            o.D_ball_mm,
-            o.D_ball_mm,
-            o.D_dv_mm,
-            o.D_dv_mm,
-        ];
-        pairs.iter().map(|p| (p[0], p[1])).collect()
+        self.truck.optimisation.design_bounds()
     }
 
     /// The model of one run for design `x`, bump stops at the band's top.
