@@ -64,23 +64,10 @@ pub struct Progress {
     pub row: HistoryRow,
 }
 
-/// What the observer wants after an iteration.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Flow {
-    /// Go on.
-    Continue,
-    /// Stop after the checkpoint just written.
-    Stop,
-}
-
-/// How a run ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Ending {
-    /// The search finished; the result files are written.
-    Finished,
-    /// Stopped by the observer; resume from the checkpoint.
-    Stopped,
-}
+/// What the observer wants after an iteration, and how a run ended: the
+/// optimiser runner's own [`Flow`] and [`Ending`] (a stop comes after the
+/// checkpoint just written; a stopped run resumes from it).
+pub use haulride_optim::runner::{Ending, Flow};
 
 /// One row of the residual table.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
