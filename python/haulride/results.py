@@ -128,12 +128,19 @@ class Run(_Fields):
     cabin_accel, seat_accel : ndarray
         Vertical acceleration at the cabin CG and at the seat point
         (m/s^2), at every integration step.
+    pan_accel, seat_compression : ndarray or None
+        With the truck's suspended seat (``[seat]``): the seat pan's
+        absolute vertical acceleration (m/s^2) and the seat suspension's
+        compression (m) at every integration step; None without a seat.
     dof_names, strut_names, tyre_names : list of str
         Column names.
     summary : dict
         What ``haulride simulate --json`` prints: the truck, load, speed,
-        road, the run summary (``summary``) and the ISO 2631-1 evaluation
-        (``wbv``, or None with the reason in ``wbv_not_evaluated``).
+        road, the run summary (``summary``), the ISO 2631-1 evaluation
+        (``wbv``, or None with the reason in ``wbv_not_evaluated``) and,
+        with a suspended seat, ``seat``: ISO 2631-1 at the floor under the
+        seat and at its pan, the SEAT value, travel and end stops (None
+        without a seat or on a run too short to evaluate).
     """
 
     time: np.ndarray
@@ -151,6 +158,8 @@ class Run(_Fields):
     full_rate_hz: float
     cabin_accel: np.ndarray
     seat_accel: np.ndarray
+    pan_accel: Optional[np.ndarray]
+    seat_compression: Optional[np.ndarray]
     dof_names: List[str]
     strut_names: List[str]
     tyre_names: List[str]

@@ -38,6 +38,14 @@ def test_simulate_matches_the_cli(cli, tmp_path):
         # Printed with 3 or 4 decimals.
         np.testing.assert_allclose(csv[col], ours * scale, rtol=0, atol=6e-4, err_msg=col)
     assert np.ptp(r["stroke"][:, 3]) > 1e-3  # the truck moves
+    # The preset's suspended seat: the CLI's seat block, and the pan's
+    # signals at every step, sampled into the CSV's seat columns.
+    assert s["seat"] == c["seat"] and s["seat"] is not None
+    assert len(r["pan_accel"]) == len(r["seat_compression"]) == len(r["cabin_accel"])
+    step = round(r["full_rate_hz"] / 200)  # output_hz 200
+    np.testing.assert_allclose(csv["seat_pan_accel_mps2"], r["pan_accel"][::step][:n], rtol=2e-6, atol=1e-9)
+    np.testing.assert_allclose(csv["seat_compression_mm"], r["seat_compression"][::step][:n] * 1e3, atol=6e-5)
+    assert np.ptp(r["seat_compression"]) > 1e-4  # the seat moves
 
 
 def test_simulate_rejects_bad_input():

@@ -6,6 +6,7 @@ use crate::json::value_to_py;
 use crate::{input_err, py_err, truck_source};
 use haulride::comfort::{ComfortError, ExposureSettings, Weighting};
 use haulride::error::Error;
+use haulride::exposure::FloorAndPan;
 use haulride::input::design::PartialDesign;
 use haulride::input::manoeuvre::DrivingProfile;
 use haulride::model::{DOF_NAMES, N_DOF, STRUT_NAMES, TYRE_NAMES};
@@ -151,6 +152,19 @@ pub fn simulate<'py>(
                 }
                 Err(e) => return Err(e),
             };
+            // The suspended seat: ISO 2631-1 at the floor under it and at
+            // its pan, SEAT, travel and end stops (None without a seat or
+            // on a run too short to evaluate), as `simulate --json` gives it.
+            let seat = match FloorAndPan::evaluate(
+                &series,
+                stats.seat_ride.as_ref(),
+                truck.cabin.seat_z_m,
+                &exposure,
+            ) {
+                Ok(s) => s,
+                Err(Error::Comfort(ComfortError::SignalTooShort { .. })) => None,
+                Err(e) => return Err(e),
+            };
             let info = serde_json::json!({
                 "truck": truck.name,
                 "load": load.to_string(),
@@ -162,6 +176,7 @@ pub fn simulate<'py>(
                 "summary": summary,
                 "wbv": wbv,
                 "wbv_not_evaluated": why,
+                "seat": seat,
             });
             Ok((series, info))
         })
@@ -182,6 +197,17 @@ pub fn simulate<'py>(
     d.set_item("full_rate_hz", series.full_rate_hz)?;
     d.set_item("cabin_accel", PyArray1::from_slice(py, &series.cabin_accel))?;
     d.set_item("seat_accel", PyArray1::from_slice(py, &series.seat_accel))?;
+    let pan = series.seat.as_ref().filter(|s| !s.pan_accel.is_empty());
+    match pan {
+        Some(p) => {
+            d.set_item("pan_accel", PyArray1::from_slice(py, &p.pan_accel))?;
+            d.set_item("seat_compression", PyArray1::from_slice(py, &p.compression))?;
+        }
+        None => {
+            d.set_item("pan_accel", py.None())?;
+            d.set_item("seat_compression", py.None())?;
+        }
+    }
     d.set_item("dof_names", DOF_NAMES.to_vec())?;
     d.set_item("strut_names", STRUT_NAMES.to_vec())?;
     d.set_item("tyre_names", TYRE_NAMES.to_vec())?;

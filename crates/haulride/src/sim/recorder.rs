@@ -54,6 +54,9 @@ pub struct TimeSeries {
     /// integration step, when the run had a seat.
     #[serde(skip)]
     pub seat: Option<super::SeatSignals>,
+    /// Integration steps per output sample: output sample `k` is step
+    /// `k * decimation` of the full-rate signals.
+    pub decimation: usize,
 }
 
 /// Observer that fills a [`TimeSeries`], keeping every `decimation`-th step.
@@ -71,6 +74,7 @@ impl Recorder {
         Recorder {
             series: TimeSeries {
                 full_rate_hz: 1.0 / dt,
+                decimation: decimation.max(1),
                 ..TimeSeries::default()
             },
             q_static,
@@ -129,7 +133,10 @@ fn is_angle(i: usize) -> bool {
 impl TimeSeries {
     /// CSV with units in every header: positions about static (m, deg),
     /// velocities (m/s, deg/s), accelerations (m/s^2, deg/s^2), strokes
-    /// (mm, absolute), gas pressures (kPa), forces (kN), road (m).
+    /// (mm, absolute), gas pressures (kPa), forces (kN), road (m); with a
+    /// suspended seat, the seat pan's absolute vertical acceleration
+    /// (m/s^2) and the seat suspension's compression (mm) at the output
+    /// samples.
     pub fn to_csv(&self) -> String {
         let mut h: Vec<String> = vec!["t_s".into(), "distance_m".into(), "speed_kmh".into()];
         h.push("a_x_mps2".into());
@@ -163,6 +170,11 @@ impl TimeSeries {
         }
         for n in ["FL", "FR", "RL", "RR"] {
             h.push(format!("road_{n}_m"));
+        }
+        let seat = self.seat.as_ref().filter(|s| !s.pan_accel.is_empty());
+        if seat.is_some() {
+            h.push("seat_pan_accel_mps2".into());
+            h.push("seat_compression_mm".into());
         }
         let mut out = h.join(",");
         out.push('\n');
@@ -199,6 +211,11 @@ impl TimeSeries {
             );
             row.extend(self.tyre_force[k].iter().map(|v| format!("{:.4}", v / 1e3)));
             row.extend(self.road[k].iter().map(|v| format!("{:.6e}", v)));
+            if let Some(s) = seat {
+                let i = k * self.decimation.max(1);
+                row.push(format!("{:.6e}", s.pan_accel[i]));
+                row.push(format!("{:.4}", s.compression[i] * 1e3));
+            }
             let _ = writeln!(out, "{}", row.join(","));
         }
         out

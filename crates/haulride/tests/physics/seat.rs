@@ -186,3 +186,42 @@ fn a_rigid_seat_has_a_seat_value_of_one() {
     assert!(dev[2] < 3e-3, "{dev:?}");
     assert!(dev[0] / dev[1] > 3.0 && dev[1] / dev[2] > 3.0, "{dev:?}");
 }
+
+#[test]
+fn the_time_series_csv_carries_the_seat_pan_at_the_output_samples() {
+    let (_, with) = seat_run(&TruckSpec::cat775(), 1e-3, 5.0);
+    let (_, without) = seat_run(&truck_with(None), 1e-3, 5.0);
+    let header = |csv: &str| -> Vec<String> {
+        csv.lines()
+            .next()
+            .unwrap()
+            .split(',')
+            .map(String::from)
+            .collect()
+    };
+    let csv = with.to_csv();
+    let h = header(&csv);
+    let bare = header(&without.to_csv());
+    assert_eq!(h.len(), bare.len() + 2, "two seat columns with a seat");
+    assert_eq!(&h[..bare.len()], &bare[..], "the truck's columns unchanged");
+    assert_eq!(h[bare.len()], "seat_pan_accel_mps2");
+    assert_eq!(h[bare.len() + 1], "seat_compression_mm");
+    // Output at 10 Hz of a 1 ms run: sample k is integration step 100 k.
+    assert_eq!(with.decimation, 100);
+    let seat = with.seat.as_ref().unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), with.time.len());
+    let mut moved = 0;
+    for (k, row) in rows.iter().enumerate() {
+        let cells: Vec<f64> = row.split(',').map(|c| c.parse().unwrap()).collect();
+        let pan = cells[bare.len()];
+        let comp = cells[bare.len() + 1];
+        let i = k * 100;
+        assert!((pan - seat.pan_accel[i]).abs() <= 1e-6 * seat.pan_accel[i].abs().max(1e-3));
+        assert!((comp - seat.compression[i] * 1e3).abs() <= 5e-5);
+        if pan != 0.0 {
+            moved += 1;
+        }
+    }
+    assert!(moved > rows.len() / 2, "the pan moves on a rough road");
+}
