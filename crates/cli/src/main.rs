@@ -23,6 +23,7 @@ macro_rules! errln {
     ($($t:tt)*) => { $crate::common::write_err(format_args!("{}\n", format_args!($($t)*))) };
 }
 
+mod advise;
 mod bench;
 mod budget;
 mod calibrate;
@@ -100,6 +101,11 @@ enum Command {
     /// frequency and transmissibility. The input is a documented surrogate
     /// (the standard's spectral class is not publicly described).
     SeatTest(seat_test::Args),
+    /// What keeps a shift within the limit: the roughest road (G_d(n0), IRI,
+    /// ISO 8608 class) per speed and the highest speed per road class on
+    /// which an 8 h or 12 h shift stays below the ISO 2631-1 caution zone,
+    /// at the floor and the seat pan (a root search on road level and speed).
+    Advise(advise::Args),
     /// Fit a truck (any truck-file key, and the road model) to measured
     /// quantities in a target file: global then local search, residual
     /// table, parameter moves and identifiability (resumable).
@@ -125,6 +131,7 @@ fn run() -> i32 {
         Command::Wbv(a) => wbv::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::SeatTest(a) => seat_test::run(a),
+        Command::Advise(a) => advise::run(a),
         Command::Bench(a) => bench::run(a),
         Command::Calibrate(a) => calibrate::run(a),
     };

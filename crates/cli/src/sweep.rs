@@ -78,7 +78,11 @@ pub struct Args {
     json: bool,
 }
 
-fn list<T>(flag: &'static str, text: &str, parse: impl Fn(&str) -> Result<T>) -> Result<Vec<T>> {
+pub(crate) fn list<T>(
+    flag: &'static str,
+    text: &str,
+    parse: impl Fn(&str) -> Result<T>,
+) -> Result<Vec<T>> {
     let items: Vec<&str> = text
         .split(',')
         .map(str::trim)
@@ -90,7 +94,7 @@ fn list<T>(flag: &'static str, text: &str, parse: impl Fn(&str) -> Result<T>) ->
     items.into_iter().map(parse).collect()
 }
 
-fn number(flag: &'static str) -> impl Fn(&str) -> Result<f64> {
+pub(crate) fn number(flag: &'static str) -> impl Fn(&str) -> Result<f64> {
     move |s: &str| {
         s.parse::<f64>()
             .map_err(|_| CliError::usage(flag, s, "must be a number"))
@@ -102,7 +106,7 @@ fn paper_o() -> Design {
     Design::new(std::array::from_fn(|i| PAPER_TABLE4[i][1]))
 }
 
-fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, Design)> {
+pub(crate) fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, Design)> {
     let Some(path) = keypoints else {
         return Ok(("O".into(), paper_o()));
     };

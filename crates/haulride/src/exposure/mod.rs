@@ -22,6 +22,7 @@
 //! `a_wf^2`. Cells run in parallel (rayon); each cell's result depends only
 //! on its inputs, so the output is the same for any thread count.
 
+pub mod advise;
 pub mod map;
 pub mod pan;
 pub mod seat;
