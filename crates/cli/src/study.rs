@@ -68,7 +68,7 @@ pub struct Args {
 }
 
 /// A bar over the stages: validation, each generation, R and O, the
-/// exposure map, report; and the stage at which to stop as if interrupted
+/// exposure map, the road and speed limits, report; and the stage at which to stop as if interrupted
 /// (for testing resume).
 struct Bar(ProgressBar, Option<StopAt>);
 
@@ -87,7 +87,10 @@ impl StudyObserver for Bar {
             haulride::stop::request();
         }
         // The stage before is done (the generations count themselves).
-        if matches!(stage, Stage::Optimisation | Stage::Exposure | Stage::Report) {
+        if matches!(
+            stage,
+            Stage::Optimisation | Stage::Exposure | Stage::Advise | Stage::Report
+        ) {
             self.0.inc(1);
         }
         self.0.set_message(stage.label());
@@ -247,8 +250,9 @@ pub fn run(a: Args) -> Result<()> {
             a.out.display()
         );
     }
-    // Validation, the generations, R and O, the exposure map, the report.
-    let bar = ProgressBar::new(settings.gens as u64 + 4);
+    // Validation, the generations, R and O, the exposure map, the road and
+    // speed limits, the report.
+    let bar = ProgressBar::new(settings.gens as u64 + 5);
     if a.quiet {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }

@@ -40,6 +40,9 @@ pub mod files {
     pub const SWEEP_JSON: &str = "sweep.json";
     /// The same cells as CSV under [`EXPOSURE_DIR`].
     pub const SWEEP_CSV: &str = "sweep.csv";
+    /// What keeps a shift within the limit, under [`EXPOSURE_DIR`]
+    /// ([`crate::exposure::advise::AdviseReport`]).
+    pub const ADVISE_JSON: &str = "advise.json";
     /// The optimiser's directory (the outputs of `haulride optimize`).
     pub const OPTIMIZE_DIR: &str = "optimize";
     /// The figures' directory.
@@ -60,6 +63,9 @@ pub struct StageTimes {
     /// The exposure map (absent in studies made before it: 0).
     #[serde(default)]
     pub exposure_s: f64,
+    /// The road and speed limits (absent in studies made before them: 0).
+    #[serde(default)]
+    pub advise_s: f64,
     /// All of them.
     pub total_s: f64,
 }
@@ -99,6 +105,9 @@ pub struct StudyMeta {
     /// of the study stands without it).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub exposure_error: Option<String>,
+    /// Why the road and speed limits could not be found, if they could not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub advise_error: Option<String>,
     /// FNV-1a 64 digest of every result file the study wrote, by its path
     /// in the study's folder (`/`-separated): a report is built only from
     /// these files as they were written ([`RESULT_FILES`]).
@@ -107,9 +116,9 @@ pub struct StudyMeta {
 }
 
 /// The result files of a study that its report reads, by their path in
-/// the study's folder; `keypoints.json` and the exposure map's files are
-/// there when the study made them.
-pub const RESULT_FILES: [&str; 14] = [
+/// the study's folder; `keypoints.json`, the exposure map's files and
+/// `advise.json` are there when the study made them.
+pub const RESULT_FILES: [&str; 15] = [
     "validation.json",
     "validation_series.json",
     "road_psd.json",
@@ -124,6 +133,7 @@ pub const RESULT_FILES: [&str; 14] = [
     "optimize/keypoints.md",
     "exposure/sweep.json",
     "exposure/sweep.csv",
+    "exposure/advise.json",
 ];
 
 /// The digests of the [`RESULT_FILES`] present in `dir`.
@@ -380,6 +390,9 @@ pub struct StudyData {
     /// The exposure map (`exposure/sweep.json`; absent in studies made
     /// before it).
     pub exposure: Option<crate::exposure::SweepReport>,
+    /// The road and speed limits (`exposure/advise.json`; absent in
+    /// studies made before them).
+    pub advise: Option<crate::exposure::advise::AdviseReport>,
 }
 
 /// Writes `value` as compact JSON (for the long time histories; the

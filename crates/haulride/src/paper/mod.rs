@@ -33,6 +33,7 @@
 //! report.html             the report
 //! ```
 
+pub mod advise_section;
 pub mod data;
 pub mod explorer;
 pub mod figures;

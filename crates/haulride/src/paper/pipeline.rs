@@ -1,11 +1,11 @@
 //! Running the whole study: the stages in order (validation, optimisation,
-//! the R-vs-O runs, the exposure map, the report), with every result saved
-//! on the way (see [`super::data`]); the stages' own simulations are in
-//! [`super::stages`].
+//! the R-vs-O runs, the exposure map, the road and speed limits, the
+//! report), with every result saved on the way (see [`super::data`]); the
+//! stages' own simulations are in [`super::stages`].
 
 use super::data::{files, StageTimes, StudyData, StudyMeta};
 use super::report::{build_report, ReportFiles};
-use super::stages::{run_designs, run_exposure, run_validation};
+use super::stages::{run_advise, run_designs, run_exposure, run_validation};
 use crate::error::{Error, Result};
 use crate::input::design::Design;
 use crate::input::seeds::SeedList;
@@ -114,6 +114,9 @@ pub enum Stage {
     Designs,
     /// The exposure map: the default sweep of R and O.
     Exposure,
+    /// What keeps a shift within the limit: road and speed limits of R
+    /// and O.
+    Advise,
     /// Figures and report.
     Report,
 }
@@ -126,6 +129,7 @@ impl Stage {
             Stage::Optimisation => "optimisation",
             Stage::Designs => "R and O runs",
             Stage::Exposure => "exposure map (road class x speed x load)",
+            Stage::Advise => "road and speed limits of a shift",
             Stage::Report => "figures and report",
         }
     }
@@ -218,6 +222,7 @@ pub fn run_study(
     remove_if_present(&opt_dir.join("keypoints.json"))?;
     remove_if_present(&opt_dir.join("keypoints.md"))?;
     remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON))?;
+    remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::ADVISE_JSON))?;
 
     observer.stage(Stage::Validation);
     let t = Instant::now();
@@ -294,6 +299,18 @@ pub fn run_study(
     };
     let exposure_s = t.elapsed().as_secs_f64();
 
+    observer.stage(Stage::Advise);
+    let t = Instant::now();
+    // The quick budget searches with fewer seeds; the budget is the
+    // campaign's, so a resumed study searches as the one it continues.
+    let quick = budget_name(campaign.settings.pop, campaign.settings.gens) == "quick";
+    let advise_error = match run_advise(truck, &truck_label, &points, dir, quick) {
+        Ok(()) => None,
+        Err(e @ Error::Interrupted(_)) => return Err(e),
+        Err(e) => Some(e.to_string()),
+    };
+    let advise_s = t.elapsed().as_secs_f64();
+
     let meta = StudyMeta {
         haulride_version: env!("CARGO_PKG_VERSION").to_string(),
         truck: truck.name.clone(),
@@ -321,9 +338,11 @@ pub fn run_study(
             optimisation_s,
             designs_s,
             exposure_s,
-            total_s: validation_s + optimisation_s + designs_s + exposure_s,
+            advise_s,
+            total_s: validation_s + optimisation_s + designs_s + exposure_s + advise_s,
         },
         exposure_error,
+        advise_error,
         result_digests: super::data::result_digests(dir)?,
     };
     write_json(dir.join(files::META), &meta)?;

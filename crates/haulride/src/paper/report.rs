@@ -35,7 +35,7 @@ pub struct ReportFiles {
 
 /// Stems of every figure file, in report order (the two Pareto figures
 /// need a non-empty front; the others are always drawn).
-pub const FIGURE_STEMS: [&str; 10] = [
+pub const FIGURE_STEMS: [&str; 11] = [
     "road_profiles",
     "road_psd",
     "gas_pressure",
@@ -46,6 +46,7 @@ pub const FIGURE_STEMS: [&str; 10] = [
     "r_vs_o",
     "strut_characteristics",
     EXPOSURE_STEM,
+    super::advise_section::ADVISE_STEM,
 ];
 
 /// Stem of the exposure map's heat map.
@@ -172,6 +173,13 @@ pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
             ),
         });
     }
+    if let Some((svg, caption)) = super::advise_section::figure(data)? {
+        out.push(StudyFigure {
+            stem: super::advise_section::ADVISE_STEM,
+            svg,
+            caption,
+        });
+    }
     Ok(out)
 }
 
@@ -264,13 +272,14 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
             "Wall time",
             &format!(
                 "{} in all on {} threads: validation {}, optimisation {}, R and O runs {}, \
-                 exposure map {}",
+                 exposure map {}, road and speed limits {}",
                 secs(m.wall.total_s),
                 m.threads,
                 secs(m.wall.validation_s),
                 secs(m.wall.optimisation_s),
                 secs(m.wall.designs_s),
-                secs(m.wall.exposure_s)
+                secs(m.wall.exposure_s),
+                secs(m.wall.advise_s)
             ),
         );
 
@@ -397,6 +406,13 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         ));
     }
 
+    let s = r.section("What keeps a shift within the limit");
+    let advise = figs
+        .iter()
+        .find(|f| f.stem == super::advise_section::ADVISE_STEM)
+        .map(|f| (f.svg.as_str(), f.caption.as_str()));
+    super::advise_section::section(s, data, advise)?;
+
     let s = r.section("Files");
     s.paragraph("Everything above is rebuilt from these files by `haulride report --from DIR`:");
     s.list(&[
@@ -423,6 +439,11 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
             files::EXPOSURE_DIR,
             files::SWEEP_JSON,
             files::SWEEP_CSV
+        ),
+        format!(
+            "{}/{}: the road and speed limits (the output of `haulride advise --json`)",
+            files::EXPOSURE_DIR,
+            files::ADVISE_JSON
         ),
         format!("{}/: the figures as SVG", files::FIGURES_DIR),
     ]);

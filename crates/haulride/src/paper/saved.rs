@@ -148,6 +148,7 @@ impl StudyData {
         let opt = dir.join(files::OPTIMIZE_DIR);
         let kp = opt.join("keypoints.json");
         let sweep = dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON);
+        let advise = dir.join(files::EXPOSURE_DIR).join(files::ADVISE_JSON);
         let data = StudyData {
             meta: read_json(&meta_path)?,
             validation: read_json(&dir.join(files::VALIDATION))?,
@@ -166,6 +167,11 @@ impl StudyData {
             wbv: read_json(&dir.join(files::WBV))?,
             exposure: if sweep.exists() {
                 Some(read_json(&sweep)?)
+            } else {
+                None
+            },
+            advise: if advise.exists() {
+                Some(read_json(&advise)?)
             } else {
                 None
             },

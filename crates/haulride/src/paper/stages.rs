@@ -13,13 +13,16 @@ use super::data::{
 use super::validation::{validate, ValidationScenario};
 use crate::comfort::{ExposureSettings, Weighting};
 use crate::error::{Error, Result};
+use crate::exposure::advise::{advise, AdviseSpec};
 use crate::exposure::{sweep, to_csv, SeatAxes, SweepDesign, SweepReport, SweepSpec};
 use crate::input::design::Design;
 use crate::input::load::LoadCase;
 use crate::input::manoeuvre::{DrivingProfile, Manoeuvres};
 use crate::input::truck::TruckSpec;
 use crate::model::{Model, Params};
-use crate::road::{welch_psd, RoadProfile, WelchOptions, DEFAULT_N_MAX, DEFAULT_N_MIN};
+use crate::road::{
+    welch_psd, Iso8608Class, RoadProfile, WelchOptions, DEFAULT_N_MAX, DEFAULT_N_MIN,
+};
 use crate::sim::scenario::{generated_road, road_length_for, Prepared};
 use crate::sim::{CabinWbv, MeasurementPoint, Statistics, TimeSeries};
 use crate::tuning::{combine, Evaluator, RoadScenario};
@@ -249,6 +252,55 @@ pub(super) fn run_exposure(
         cells,
     };
     Ok(write_json(out.join(files::SWEEP_JSON), &report)?)
+}
+
+/// The spec of the study's "what keeps a shift within the limit" stage:
+/// [`AdviseSpec::new`] (empty and loaded, 10-40 km/h, 8 h and 12 h, classes
+/// A to E, seeds 1-3 of 60 s, 0.5 %) for the key designs with the bump
+/// stops at the top of the stroke band, as the exposure map; the quick
+/// budget searches with seed 1 alone, [`QUICK_ADVISE_DURATION_S`] per run,
+/// and the speed limits on classes C and D only.
+pub fn advise_spec(
+    truck: &TruckSpec,
+    points: &[(&str, Design)],
+    quick: bool,
+) -> Result<AdviseSpec> {
+    let designs = points
+        .iter()
+        .map(|&(name, x)| {
+            Ok(SweepDesign::at_band_stops(
+                name,
+                x.apply(truck, &format!("design {name}"))?,
+            ))
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let mut spec = AdviseSpec::new(designs);
+    if quick {
+        spec.seeds = vec![1];
+        spec.duration_s = QUICK_ADVISE_DURATION_S;
+        spec.classes = vec![Iso8608Class::C, Iso8608Class::D];
+    }
+    Ok(spec)
+}
+
+/// Simulated time of one run of the quick budget's limits (s).
+pub const QUICK_ADVISE_DURATION_S: f64 = 30.0;
+
+/// Runs [`advise_spec`] and writes `exposure/advise.json` exactly as
+/// `haulride advise --keypoints optimize/keypoints.json --band-stops`
+/// (with the quick budget's `--seeds 1 --duration-s 30 --classes C,D`)
+/// writes it.
+pub(super) fn run_advise(
+    truck: &TruckSpec,
+    truck_label: &str,
+    points: &[(&str, Design)],
+    dir: &Path,
+    quick: bool,
+) -> Result<()> {
+    let spec = advise_spec(truck, points, quick)?;
+    let report = advise(&spec, truck_label, &|| {})?;
+    let out = dir.join(files::EXPOSURE_DIR);
+    Ok(write_json(out.join(files::ADVISE_JSON), &report)?)
 }
 
 /// Stroke velocity range of the oil-force curves (m/s).

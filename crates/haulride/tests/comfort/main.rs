@@ -2,6 +2,7 @@
 //!
 //! One test binary for the subject; each file is one part of it.
 
+mod advise;
 mod evaluate;
 mod exposure;
 mod filter_accuracy;
