@@ -2,6 +2,7 @@
 //!
 //! One test binary for the subject; each file is one part of it.
 
+mod advise;
 mod calibrate;
 mod commands;
 mod common;

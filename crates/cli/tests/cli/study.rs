@@ -71,7 +71,7 @@ fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
 }
 
 /// Each figure and the texts its axes must carry.
-const FIGURES: [(&str, &[&str]); 10] = [
+const FIGURES: [(&str, &[&str]); 11] = [
     (
         "road_profiles",
         &["Time [s]", "Road height [mm]", "left track"],
@@ -151,6 +151,17 @@ const FIGURES: [(&str, &[&str]); 10] = [
             "class C",
             "class F",
             "40 km/h",
+        ],
+    ),
+    (
+        "advise_limits",
+        &[
+            "Speed [km/h]",
+            "G_d(n0) limit [m³]",
+            "empty, 8 h shift",
+            "loaded, 12 h shift",
+            "R floor",
+            "R seat",
         ],
     ),
 ];
@@ -316,6 +327,7 @@ fn quick_study_end_to_end_and_report_rebuild() {
     }
 
     exposure_map_matches_its_sweep(&html, &dir);
+    advise_section_matches_its_json(&html, &dir);
 
     // `report --from` rebuilds the same report and figures.
     let svg_before = read(&dir.join("figures/pareto_front.svg"));
@@ -572,6 +584,93 @@ fn exposure_map_matches_its_sweep(html: &str, dir: &Path) {
     let one: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(&one["cells"][0], cell("O", "loaded", "D", 20.0));
     std::fs::remove_dir_all(dir.join("sweep-check")).unwrap();
+}
+
+/// The report's road limits against `exposure/advise.json` (the quick
+/// budget's search: seed 1 of 30 s, speed limits on classes C and D), row
+/// by row; a study folder without the file still reports, saying so.
+fn advise_section_matches_its_json(html: &str, dir: &Path) {
+    assert!(html.contains("<h2>What keeps a shift within the limit</h2>"));
+    let path = dir.join("exposure/advise.json");
+    let a = json(&path);
+    assert_eq!(a["seeds"], serde_json::json!([1]));
+    assert_eq!(a["duration_s"], 30.0);
+    let meta = json(&dir.join("study.json"));
+    assert!(meta["result_digests"]["exposure/advise.json"]
+        .as_str()
+        .unwrap()
+        .starts_with("fnv1a64:"));
+    let limits = a["road_limits"].as_array().unwrap();
+    // R and O, empty and loaded, 10-40 km/h, floor and seat, 8 h and 12 h.
+    assert_eq!(limits.len(), 2 * 2 * 4 * 2 * 2);
+    let rows = table_rows(html, "Road limits");
+    assert_eq!(rows.len(), limits.len() / 2);
+    for (row, pair) in rows.iter().zip(limits.chunks(2)) {
+        let l = &pair[0];
+        assert_eq!(row[0], l["design"].as_str().unwrap());
+        assert_eq!(row[1], l["load"].as_str().unwrap());
+        assert_eq!(row[2], l["position"].as_str().unwrap());
+        assert_eq!(row[3], l["speed_kmh"].as_f64().unwrap().to_string());
+        for (j, l) in pair.iter().enumerate() {
+            assert_eq!(l["shift_h"], [8.0, 12.0][j]);
+            let g = l["g_d_n0_m3"].as_f64().unwrap();
+            let cell = &row[4 + 3 * j];
+            if l["status"] == "found" {
+                // Three significant digits of G_d(n0) in 1e-6 m^3.
+                let v: f64 = cell.parse().unwrap();
+                assert!((v / (g * 1e6) - 1.0).abs() <= 0.005, "{cell} vs {g}");
+                assert_eq!(row[6 + 3 * j], l["class"].as_str().unwrap());
+                let h = l["hours"].as_f64().unwrap();
+                assert!((h / [8.0, 12.0][j] - 1.0).abs() <= 0.005, "{l}");
+            } else {
+                assert!(
+                    cell.starts_with("&lt; ") || cell.starts_with("&gt; "),
+                    "{cell}"
+                );
+            }
+        }
+        // A longer shift needs a smoother road.
+        let g = |l: &serde_json::Value| l["g_d_n0_m3"].as_f64().unwrap();
+        if pair.iter().all(|l| l["status"] == "found") {
+            assert!(g(&pair[1]) < g(&pair[0]), "{pair:?}");
+        }
+    }
+    assert_eq!(
+        table_rows(html, "Speed limits").len(),
+        a["speed_limits"].as_array().unwrap().len() / 2
+    );
+    // The SEAT table: one row per design, load and class of the map.
+    assert_eq!(table_rows(html, "SEAT of the suspended seat").len(), 16);
+
+    // A study folder made before the limits: no advise.json, no digest of
+    // it; the report still builds and says so.
+    let d = dir.to_str().unwrap();
+    let saved = read(&path);
+    let meta_path = dir.join("study.json");
+    let meta_text = read(&meta_path);
+    let mut m: serde_json::Value = serde_json::from_str(&meta_text).unwrap();
+    m["result_digests"]
+        .as_object_mut()
+        .unwrap()
+        .remove("exposure/advise.json");
+    std::fs::write(&meta_path, m.to_string()).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 0, "{err}");
+    let old = read(&dir.join("report.html"));
+    assert!(old.contains("<h2>What keeps a shift within the limit</h2>"));
+    assert!(old.contains("were not run"), "the section says why");
+    assert!(!old.contains("Road limits"), "no table of limits");
+    assert_eq!(
+        old.matches("<figure").count(),
+        FIGURES.len() - 1,
+        "no figure of them"
+    );
+    std::fs::write(&path, saved).unwrap();
+    std::fs::write(&meta_path, meta_text).unwrap();
+    let (code, _, err) = haulride(&["report", "--from", d]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(read(&dir.join("report.html")), html);
 }
 
 /// `study --cabin-objective a_v`: objective 1 of the optimisation is the

@@ -74,7 +74,7 @@ pub fn road_table(r: &AdviseReport) -> String {
             s,
             " | {:>18} {:>14} {:>8}",
             format!("{l} G_d [1e-6 m^3]"),
-            format!("IRI [m/km]"),
+            "IRI [m/km]",
             "class"
         );
     }
