@@ -51,6 +51,9 @@ pub struct Root {
     pub evaluations: usize,
 }
 
+/// A point `(x, f(x))` of a search.
+type Point = (f64, f64);
+
 /// Most evaluations of one search before it reports its best point.
 pub const MAX_EVALUATIONS: usize = 40;
 
@@ -82,13 +85,13 @@ pub fn find_root(
         return Ok(root(x0, f0, Bracket::Found, evaluations));
     }
     // Points with f > 0 (left of the root) and f < 0 (right of it).
-    let (mut left, mut right): (Option<(f64, f64)>, Option<(f64, f64)>) = if f0 > 0.0 {
+    let (mut left, mut right): (Option<Point>, Option<Point>) = if f0 > 0.0 {
         (Some((x0, f0)), None)
     } else {
         (None, Some((x0, f0)))
     };
     let mut last = (x0, f0);
-    let mut before: Option<(f64, f64)> = None;
+    let mut before: Option<Point> = None;
     // Bracketing.
     while left.is_none() || right.is_none() {
         if evaluations >= MAX_EVALUATIONS {
