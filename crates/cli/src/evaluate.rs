@@ -5,10 +5,12 @@
 use crate::common::{print_json, TruckArgs};
 use crate::error::{CliError, Result};
 use crate::scenarios::ScenarioArgs;
+use haulride::control::design::ControlDesign;
 use haulride::input::design::Design;
+use haulride::input::truck::TruckSpec;
 use haulride::tuning::{
-    mean_sd, Aggregate, EvalMode, Evaluator, RoadSummary, ScenarioSet, ScenarioSpec,
-    OBJECTIVE_NAMES, STROKE_NAMES,
+    evaluate_controlled_set, mean_sd, Aggregate, EvalMode, Evaluator, RoadSummary, ScenarioSet,
+    ScenarioSpec, TuningScenario, OBJECTIVE_NAMES, STROKE_NAMES,
 };
 use serde_json::{json, Map, Value};
 
@@ -28,6 +30,9 @@ pub fn run(a: Args) -> Result<()> {
     // The design (if any) is applied to the truck by TruckArgs::read.
     let truck = a.truck.read()?;
     let scenario = a.scenarios.base();
+    if truck.control.controller != ControlDesign::Passive {
+        return run_controlled(&truck, &a, &scenario);
+    }
     if let Some(set) = a.scenarios.set(&scenario)? {
         return run_many(&truck, &a, set);
     }
@@ -250,6 +255,123 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
         100.0 * summary.feasible_fraction,
         summary.worst_excursion_mm,
         summary.seeds.text()
+    );
+    Ok(())
+}
+
+/// A controlled design (the truck's `[control]` section or the design
+/// file's `control` block) through the scenario or the set, by the
+/// optimiser's controlled path (`optimize --control`), so a design file of
+/// a controlled run evaluates to its row: the objectives (the mean over
+/// the scenarios), the strokes, the tyre lift-off per scenario and the
+/// mean pump power, with per-scenario rows for a set.
+fn run_controlled(truck: &TruckSpec, a: &Args, scenario: &TuningScenario) -> Result<()> {
+    let set = match a.scenarios.set(scenario)? {
+        Some(set) => set,
+        None => ScenarioSet::from_tuning(
+            scenario,
+            haulride::input::seeds::SeedList::single(scenario.road_seed),
+        ),
+    };
+    let ev = Evaluator::new(
+        truck,
+        &ScenarioSpec::new(set, Aggregate::Mean, Some(0.0), false),
+    )?;
+    let control = truck.control.controller.clone();
+    let o = evaluate_controlled_set(
+        &ev,
+        &[(Design::of_truck(truck), control.clone())],
+        &truck.control.hardware(),
+        None,
+        false,
+        false,
+    )
+    .remove(0);
+    let summary = RoadSummary::of(&ev, &o.outcome);
+    let failed = o.outcome.failure.is_some();
+    let number = |v: f64| {
+        if failed || !v.is_finite() {
+            Value::Null
+        } else {
+            json!(v)
+        }
+    };
+    let mut m = Map::new();
+    for (v, x) in o.outcome.x.named() {
+        m.insert(v.key.to_string(), json!(x));
+    }
+    m.insert("control".into(), serde_json::to_value(&control)?);
+    for (k, v) in OBJECTIVE_NAMES.iter().zip(o.outcome.objectives) {
+        m.insert(k.to_string(), number(v));
+    }
+    for (k, v) in STROKE_NAMES.iter().zip(o.outcome.strokes_mm) {
+        m.insert(k.to_string(), number(v));
+    }
+    m.insert(
+        "tyre_liftoff_s_per_road".into(),
+        number(o.liftoff_s_per_road),
+    );
+    m.insert("mean_power_kw".into(), number(o.mean_power_kw));
+    m.insert("violation_m".into(), number(o.outcome.violation));
+    m.insert("feasible".into(), json!(o.outcome.feasible() && !failed));
+    m.insert("failure".into(), json!(o.outcome.failure));
+    let rows: Vec<Value> = summary
+        .per_scenario
+        .iter()
+        .zip(o.outcome.scenarios.iter().flatten())
+        .map(|(r, s)| {
+            let mut v = serde_json::to_value(r).unwrap_or_default();
+            if let Some(c) = s.control {
+                v["tyre_liftoff_s"] = json!(c.liftoff_s);
+                v["mean_power_kw"] = json!(c.mean_power_kw);
+            }
+            v
+        })
+        .collect();
+    m.insert("rows".into(), Value::Array(rows));
+    let failure = o
+        .outcome
+        .failure
+        .as_ref()
+        .map(|f| CliError::Failed(format!("the controlled design cannot be evaluated: {f}")));
+    if a.json {
+        print_json::<_, CliError>(&Value::Object(m))?;
+        return failure.map_or(Ok(()), Err);
+    }
+    outln!(
+        "haulride evaluate: {} ({}) with {} struts on {}",
+        truck.name,
+        a.truck.label(),
+        control.kind(),
+        ev.spec().set.describe()
+    );
+    outln!();
+    for (v, x) in o.outcome.x.named() {
+        outln!("  {:<22} {x:>10.3}", v.key);
+    }
+    if let Some(e) = failure {
+        return Err(e);
+    }
+    outln!();
+    let units = ["m/s^2", "deg", "deg"];
+    for ((k, v), u) in OBJECTIVE_NAMES.iter().zip(o.outcome.objectives).zip(units) {
+        outln!("  {k:<22} {v:>10.4} {u} (mean over the scenarios)");
+    }
+    for (k, v) in STROKE_NAMES.iter().zip(o.outcome.strokes_mm) {
+        outln!("  {k:<22} {v:>10.1} mm");
+    }
+    outln!(
+        "  tyre lift-off          {:>10.3} s per scenario",
+        o.liftoff_s_per_road
+    );
+    outln!("  mean pump power        {:>10.2} kW", o.mean_power_kw);
+    let band = ev.stroke_band_mm();
+    outln!(
+        "  stroke band {:.0}-{:.0} mm kept on {} of {} scenarios",
+        band[0],
+        band[1],
+        summary.in_band,
+        summary.scenarios
     );
     Ok(())
 }

@@ -5,8 +5,12 @@
 use crate::common::{claim_output, print_json, BudgetArgs, OutputMode, TruckArgs};
 use crate::error::{CliError, Result};
 use crate::scenarios::{training_spec, HoldoutArgs, ScenarioArgs, SpecArgs};
+use haulride::input::design::{Design, DESIGN_KEYS};
+use haulride::input::truck::TruckSpec;
+use haulride::tuning::controlled::MAX_POWER_LIMIT_KW;
 use haulride::tuning::{
-    tuning_columns, CabinObjective, StudyContext, TuningStudy, FAILED_OBJECTIVE, SUSPENSION_PROBLEM,
+    tuning_columns, CabinObjective, ControlKind, ControlTuning, StudyContext, TuningStudy,
+    DEFAULT_MAX_POWER_KW, FAILED_OBJECTIVE, SUSPENSION_PROBLEM,
 };
 use haulride_optim::runner::{
     drive, Campaign, CampaignFiles, Checkpoint, Columns, Ending, Flow, HypervolumeFn, RunSummary,
@@ -42,6 +46,23 @@ pub struct Args {
     no_racing: bool,
     #[command(flatten)]
     holdout: HoldoutArgs,
+    /// Tune controlled struts, the controller's parameters with the eight
+    /// strut values: `semi-active` or `active` (docs/control.md Section 7);
+    /// default `passive`, the eight strut values alone.
+    #[arg(long, value_name = "KIND")]
+    control: Option<String>,
+    /// Limit of the active truck's mean pump power over the training roads
+    /// (kW, above 0; default 30, none with --power-objective).
+    #[arg(long, value_name = "KW")]
+    max_power_kw: Option<f64>,
+    /// The active truck's mean pump power as a fourth objective.
+    #[arg(long)]
+    power_objective: bool,
+    /// The `keypoints.json` of a passive run whose point O sets the
+    /// tyre-contact constraint (no more lift-off on a training road than
+    /// it); default: the truck's own struts.
+    #[arg(long, value_name = "FILE")]
+    passive_keypoints: Option<PathBuf>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -72,6 +93,21 @@ pub struct Args {
 }
 
 impl Args {
+    /// The first of the control options given, with its value.
+    fn control_option(&self) -> Option<(&'static str, String)> {
+        self.control
+            .as_ref()
+            .map(|c| ("--control", c.clone()))
+            .or(self.max_power_kw.map(|p| ("--max-power-kw", p.to_string())))
+            .or(self
+                .power_objective
+                .then(|| ("--power-objective", "on".to_string())))
+            .or(self
+                .passive_keypoints
+                .as_ref()
+                .map(|p| ("--passive-keypoints", p.display().to_string())))
+    }
+
     /// The first option of the training set or the held-out roads given,
     /// with its value as given.
     fn first_scenario_option(&self) -> Option<(&'static str, String)> {
@@ -106,7 +142,17 @@ impl Target {
             if let Some(n) = a.holdout.holdout_front {
                 study = study.with_holdout_front(n)?;
             }
+            if let Some(tuning) = control_tuning(a, &t)? {
+                study = study.with_control(tuning)?;
+            }
             return Ok(Target::Suspension(Box::new(study)));
+        }
+        if let Some((flag, value)) = a.control_option() {
+            return Err(CliError::usage(
+                flag,
+                value,
+                format!("applies to the suspension problem only, not to the test problem {name}"),
+            ));
         }
         by_name(name).map(Target::Test).ok_or_else(|| {
             CliError::usage(
@@ -152,7 +198,10 @@ impl Target {
 
     fn columns(&self) -> Columns {
         match self {
-            Target::Suspension(_) => tuning_columns(),
+            Target::Suspension(s) => match s.control() {
+                Some(c) => c.tuning.columns(),
+                None => tuning_columns(),
+            },
             Target::Test(p) => Columns::generic(p.n_var(), p.n_obj()),
         }
     }
@@ -195,6 +244,154 @@ impl Target {
     }
 }
 
+/// Point O of a passive run's `keypoints.json`.
+fn passive_o(path: &Path) -> Result<Design> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::from(haulride::error::Error::io(path, e)))?;
+    let json: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| haulride::error::Error::Parse {
+            file: file.clone(),
+            message: format!("{e} (a keypoints.json of haulride optimize)"),
+        })?;
+    let values: Option<Vec<f64>> = DESIGN_KEYS
+        .iter()
+        .map(|k| json.get("O")?.get(*k)?.as_f64())
+        .collect();
+    values
+        .and_then(|v| Design::from_slice(&v))
+        .ok_or_else(|| {
+            haulride::error::Error::Parse {
+                file,
+                message: format!(
+                    "point O with its eight strut values ({}) is missing: not a keypoints.json of haulride optimize",
+                    DESIGN_KEYS.join(", ")
+                ),
+            }
+            .into()
+        })
+}
+
+/// The controlled study the options ask for; `None` for the passive one.
+fn control_tuning(a: &Args, truck: &TruckSpec) -> Result<Option<ControlTuning>> {
+    let kind = match &a.control {
+        Some(word) => ControlKind::parse(word, "command line", "--control").map_err(|_| {
+            CliError::usage("--control", word, "must be passive, semi-active or active")
+        })?,
+        None => None,
+    };
+    let Some(kind) = kind else {
+        if let Some((flag, value)) = a.control_option().filter(|(f, _)| *f != "--control") {
+            return Err(CliError::usage(
+                flag,
+                value,
+                "applies to controlled struts only: give --control semi-active or --control active",
+            ));
+        }
+        return Ok(None);
+    };
+    if kind != ControlKind::Active {
+        if let Some(p) = a.max_power_kw {
+            return Err(CliError::usage(
+                "--max-power-kw",
+                p,
+                "applies to --control active only (semi-active struts have no pump)",
+            ));
+        }
+        if a.power_objective {
+            return Err(CliError::usage(
+                "--power-objective",
+                "on",
+                "applies to --control active only (semi-active struts have no pump)",
+            ));
+        }
+    }
+    if let Some(p) = a.max_power_kw {
+        if !(p.is_finite() && p > 0.0 && p <= MAX_POWER_LIMIT_KW) {
+            return Err(CliError::usage(
+                "--max-power-kw",
+                p,
+                format!("must be above 0 and at most {MAX_POWER_LIMIT_KW} kW"),
+            ));
+        }
+    }
+    let max_power_kw = match kind {
+        ControlKind::SemiActive => None,
+        ControlKind::Active if a.power_objective => a.max_power_kw,
+        ControlKind::Active => Some(a.max_power_kw.unwrap_or(DEFAULT_MAX_POWER_KW)),
+    };
+    let (liftoff_reference, liftoff_reference_source) = match &a.passive_keypoints {
+        Some(p) => (passive_o(p)?, format!("point O of {}", p.display())),
+        None => (
+            Design::of_truck(truck),
+            "R, the truck's own struts".to_string(),
+        ),
+    };
+    Ok(Some(ControlTuning {
+        kind,
+        max_power_kw,
+        power_objective: a.power_objective,
+        liftoff_reference,
+        liftoff_reference_source,
+    }))
+}
+
+/// The control options given beside `--resume DIR` must agree with the
+/// checkpoint's controlled study (`stored`; `None`: a passive run).
+fn check_resume_control(a: &Args, dir: &Path, stored: Option<&ControlTuning>) -> Result<()> {
+    let stored_kind = stored.map_or("passive", |c| c.kind.name());
+    if let Some(given) = &a.control {
+        if given != stored_kind {
+            return Err(CliError::usage(
+                "--control",
+                given,
+                format!(
+                    "it contradicts the checkpoint in {}, whose run has --control {stored_kind}; \
+                     leave the option out to continue the stored run, or start a new run with --force",
+                    dir.display()
+                ),
+            ));
+        }
+    }
+    let contradiction = |flag: &'static str, given: String, has: String| {
+        Err(CliError::usage(
+            flag,
+            given,
+            format!(
+                "it contradicts the checkpoint in {}, whose run has {has}; \
+                 leave the option out to continue the stored run, or start a new run with --force",
+                dir.display()
+            ),
+        ))
+    };
+    if let Some(p) = a.max_power_kw {
+        if stored.and_then(|c| c.max_power_kw) != Some(p) {
+            let has = match stored.and_then(|c| c.max_power_kw) {
+                Some(s) => format!("--max-power-kw {s}"),
+                None => "no power limit".into(),
+            };
+            return contradiction("--max-power-kw", p.to_string(), has);
+        }
+    }
+    if a.power_objective && !stored.is_some_and(|c| c.power_objective) {
+        return contradiction(
+            "--power-objective",
+            "on".into(),
+            "no power objective".into(),
+        );
+    }
+    if let Some(p) = &a.passive_keypoints {
+        let o = passive_o(p)?;
+        if stored.map(|c| c.liftoff_reference) != Some(o) {
+            let has = stored.map_or("no tyre-contact reference".into(), |c| {
+                format!("the lift-off reference {}", c.liftoff_reference_source)
+            });
+            return contradiction("--passive-keypoints", p.display().to_string(), has);
+        }
+    }
+    Ok(())
+}
+
 /// The options given beside `--resume DIR` must agree with its checkpoint.
 fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     use crate::resume::{same, same_folder, same_truck};
@@ -214,6 +411,18 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
         .flatten();
     same_truck(dir, &a.truck, ctx.as_ref().map(|c| c.truck_toml.as_str()))?;
     let Some(ctx) = ctx else {
+        if let Some((flag, value)) = a.control_option() {
+            return Err(CliError::usage(
+                flag,
+                value,
+                format!(
+                    "the run in {} optimises the test problem {}, which has no struts to control; \
+                     leave the option out to continue it",
+                    dir.display(),
+                    cp.problem
+                ),
+            ));
+        }
         let given = a
             .scenarios
             .road_seed
@@ -239,6 +448,7 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
             None => Ok(()),
         };
     };
+    check_resume_control(a, dir, ctx.control.as_ref())?;
     same(
         dir,
         "--road-seed",
@@ -411,9 +621,19 @@ pub fn run(a: Args) -> Result<()> {
                 table = k.markdown;
                 finish.keypoints = Some(k.json);
                 written.push_str(", keypoints.json, keypoints.md");
+                if study.control().is_some() {
+                    written.push_str(", O.json, A.json, B.json, C.json");
+                }
             } else {
                 // No key points of this run: none of an earlier one may stay.
-                for stale in ["keypoints.json", "keypoints.md"] {
+                for stale in [
+                    "keypoints.json",
+                    "keypoints.md",
+                    "O.json",
+                    "A.json",
+                    "B.json",
+                    "C.json",
+                ] {
                     let p = dir.join(stale);
                     if p.exists() {
                         std::fs::remove_file(&p).map_err(|e| haulride_io::FileError::new(&p, e))?;

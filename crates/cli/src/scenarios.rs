@@ -283,4 +283,23 @@ pub fn print_training(study: &TuningStudy) {
         study.holdout_seeds.len(),
         study.holdout_seeds.text()
     );
+    if let Some(c) = study.control() {
+        let t = &c.tuning;
+        errln!(
+            "{} struts: {} variables (8 strut values, {} of the controller); tyre lift-off per \
+             training road at most that of {}{}{}",
+            t.kind.name(),
+            8 + t.kind.variables().len(),
+            t.kind.variables().len(),
+            t.liftoff_reference_source,
+            t.max_power_kw
+                .map(|p| format!("; mean pump power at most {p} kW"))
+                .unwrap_or_default(),
+            if t.power_objective {
+                "; mean pump power a fourth objective"
+            } else {
+                ""
+            }
+        );
+    }
 }

@@ -5,6 +5,7 @@
 mod calibrate;
 mod commands;
 mod common;
+mod control;
 mod exposure;
 mod misuse;
 mod optimize;

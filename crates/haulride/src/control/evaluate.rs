@@ -7,14 +7,14 @@
 use super::design::{ActiveParams, ControlDesign, SemiActiveParams};
 use super::hardware::ControlHardware;
 use crate::input::design::Design;
-use crate::input::manoeuvre::DrivingProfile;
+use crate::input::truck::TruckSpec;
 use crate::lanes::{Kernel, MAX_LANES};
 use crate::model::kernel::pack_states;
 use crate::model::{solve_equilibrium, Model, Params, State};
 use crate::sim::controlled::{integrate_batch_controlled, ControlLanes, ControlSetup};
-use crate::sim::side_by_side::DriveTable;
 use crate::sim::Statistics;
-use crate::tuning::{combine, Evaluator};
+use crate::tuning::one_road::static_excursion;
+use crate::tuning::{combine, Evaluator, RoadScenario, NO_EQUILIBRIUM_PENALTY};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -26,7 +26,10 @@ pub struct ControlledOutcome {
     pub objectives: [f64; 3],
     /// Largest front, largest rear, smallest front, smallest rear stroke (mm).
     pub strokes_mm: [f64; 4],
-    /// Stroke-band violation (m; 0 when every strut stayed in the band).
+    /// Stroke-band violation (m; 0 when every strut stayed in the band);
+    /// of a design that could not be run, the optimisation's penalty
+    /// (graded by the static strokes for a design without static
+    /// equilibrium, infinite otherwise).
     pub violation: f64,
     /// Tyre lift-off time, the six tyres and every run summed (s).
     pub liftoff_s: f64,
@@ -37,18 +40,37 @@ pub struct ControlledOutcome {
 }
 
 /// Runs every design of `designs` (eight strut values and a controller,
-/// all of one kind) through the cases of the first scenario of `ev` on its road,
-/// with the hardware `hardware` and the accelerometer noise of the road
-/// seed. A passive design runs as an active strut with zero gains and
-/// levelling off, which is the passive run bit for bit and keeps the
-/// lift-off time. The result is in the order of `designs` and independent
-/// of the thread count (the groups of eight lanes are independent).
+/// all of one kind) through the cases of the first scenario of `ev` on its
+/// road: [`evaluate_controlled_on`] of that scenario.
 ///
 /// # Panics
 ///
 /// If the designs are of different kinds.
 pub fn evaluate_controlled(
     ev: &Evaluator,
+    designs: &[([f64; 8], ControlDesign)],
+    hardware: &ControlHardware,
+) -> Vec<ControlledOutcome> {
+    evaluate_controlled_on(ev.first(), designs, hardware)
+}
+
+/// Runs every design of `designs` (eight strut values and a controller,
+/// all of one kind) through the cases of the scenario `road` on its road,
+/// with the hardware `hardware` and the accelerometer noise of the road
+/// seed. A passive design runs as an active strut with zero gains and
+/// levelling off, which is the passive run bit for bit and keeps the
+/// lift-off time. A design that cannot be run (values out of range, no
+/// static equilibrium, a run that stops being finite) fails alone, with
+/// the reason; the others of its group of lanes are unaffected, since the
+/// lanes are independent. The result is in the order of `designs` and
+/// independent of the thread count (the groups of eight lanes are
+/// independent).
+///
+/// # Panics
+///
+/// If the designs are of different kinds.
+pub fn evaluate_controlled_on(
+    road: &RoadScenario,
     designs: &[([f64; 8], ControlDesign)],
     hardware: &ControlHardware,
 ) -> Vec<ControlledOutcome> {
@@ -68,22 +90,9 @@ pub fn evaluate_controlled(
             _ => (*x, c.clone()),
         })
         .collect();
-    let road = ev.first();
-    let sc = &road.scenario;
-    let tables: Vec<Option<(DrivingProfile, DriveTable)>> = sc
-        .cases
-        .iter()
-        .map(|case| {
-            let profile =
-                DrivingProfile::new(case.speed_kmh / 3.6, case.duration_s, sc.manoeuvres).ok()?;
-            let wheelbase = Params::new(&road.truck, case.load).L;
-            let table = DriveTable::new(&road.road, wheelbase, &profile, sc.dt_s).ok()?;
-            Some((profile, table))
-        })
-        .collect();
     designs
         .par_chunks(MAX_LANES)
-        .flat_map_iter(|group| evaluate_group(ev, group, &hw, &tables))
+        .flat_map_iter(|group| evaluate_group(road, group, &hw))
         .collect()
 }
 
@@ -99,40 +108,55 @@ fn failed(why: String) -> ControlledOutcome {
 }
 
 fn evaluate_group(
-    ev: &Evaluator,
+    road: &RoadScenario,
     group: &[([f64; 8], ControlDesign)],
     hw: &ControlHardware,
-    tables: &[Option<(DrivingProfile, DriveTable)>],
 ) -> Vec<ControlledOutcome> {
-    let road = ev.first();
-    let [lo, hi] = ev.stroke_band();
+    let [lo, hi] = road.stroke_band;
     let mut runs: Vec<Vec<Statistics>> = vec![vec![]; group.len()];
     let mut liftoff = vec![0.0; group.len()];
     let mut work = vec![0.0; group.len()];
     let mut time = 0.0;
-    for (case, table) in road.scenario.cases.iter().zip(tables) {
-        let Some((profile, table)) = table else {
-            return group
-                .iter()
-                .map(|_| failed("the case's driving profile cannot be made".into()))
-                .collect();
-        };
-        let mut models = vec![];
-        let mut states: Vec<State> = vec![];
-        for (x, _) in group {
-            let truck = match Design::from_slice(x)
+    let mut penalty = vec![f64::INFINITY; group.len()];
+    // Each design's truck; the reason once a design is out.
+    let mut trucks: Vec<std::result::Result<TruckSpec, String>> = group
+        .iter()
+        .map(|(x, _)| {
+            Design::from_slice(x)
                 .ok_or_else(|| "a design needs its eight values".to_string())
                 .and_then(|d| d.apply(&road.truck, "design").map_err(|e| e.to_string()))
-            {
-                Ok(t) => t,
-                Err(e) => return group.iter().map(|_| failed(e.clone())).collect(),
-            };
-            let m = Model::new(&Params::new(&truck, case.load)).with_bump_stops_at(hi);
-            match solve_equilibrium(&m) {
-                Ok(eq) => states.push(eq.state()),
-                Err(e) => return group.iter().map(|_| failed(e.to_string())).collect(),
+        })
+        .collect();
+    for (c, (case, profile)) in road.runs().enumerate() {
+        let table = match road.drive_table(c) {
+            Ok(t) => t,
+            Err(e) => {
+                return group
+                    .iter()
+                    .map(|_| failed(format!("{}: {e}", case.load)))
+                    .collect()
             }
-            models.push(m);
+        };
+        let mut live: Vec<usize> = vec![];
+        let mut models = vec![];
+        let mut states: Vec<State> = vec![];
+        for (d, truck) in trucks.iter_mut().enumerate() {
+            let Ok(t) = truck else { continue };
+            let m = Model::new(&Params::new(t, case.load)).with_bump_stops_at(hi);
+            match solve_equilibrium(&m) {
+                Ok(eq) => {
+                    states.push(eq.state());
+                    models.push(m);
+                    live.push(d);
+                }
+                Err(e) => {
+                    penalty[d] = NO_EQUILIBRIUM_PENALTY + static_excursion(&m, lo, hi);
+                    *truck = Err(format!("{}: {e}", case.load));
+                }
+            }
+        }
+        if live.is_empty() {
+            break;
         }
         let refs: Vec<&Model> = models.iter().collect();
         let ys: Vec<&State> = states.iter().collect();
@@ -140,17 +164,15 @@ fn evaluate_group(
         let y0 = pack_states(&ys);
         let lanes = match &group[0].1 {
             ControlDesign::SemiActive(_) => ControlLanes::SemiActive(
-                group
-                    .iter()
+                live.iter()
                     .enumerate()
-                    .map(|(l, (_, c))| (refs[l], ys[l], semi(c)))
+                    .map(|(l, &d)| (refs[l], ys[l], semi(&group[d].1)))
                     .collect(),
             ),
             _ => ControlLanes::Active(
-                group
-                    .iter()
+                live.iter()
                     .enumerate()
-                    .map(|(l, (_, c))| (refs[l], ys[l], active(c)))
+                    .map(|(l, &d)| (refs[l], ys[l], active(&group[d].1)))
                     .collect(),
             ),
         };
@@ -162,27 +184,31 @@ fn evaluate_group(
         let (out, ctl) =
             integrate_batch_controlled(Kernel::detect(), &batch, &y0, table, None, &setup);
         time += profile.duration;
-        for l in 0..group.len() {
+        for (l, &d) in live.iter().enumerate() {
             if out.failure[l].is_some() {
-                liftoff[l] = f64::NAN;
+                trucks[d] = Err(format!("{}: a run stopped being finite", case.load));
+                continue;
             }
-            runs[l].push(out.runs[l].clone());
-            liftoff[l] += ctl[l].liftoff_s.iter().sum::<f64>();
-            work[l] += ctl[l].pump_work_j.map_or(0.0, |w| w.iter().sum());
+            runs[d].push(out.runs[l].clone());
+            liftoff[d] += ctl[l].liftoff_s.iter().sum::<f64>();
+            work[d] += ctl[l].pump_work_j.map_or(0.0, |w| w.iter().sum());
         }
     }
     (0..group.len())
-        .map(|l| {
-            if liftoff[l].is_nan() {
-                return failed("a run stopped being finite".into());
+        .map(|d| {
+            if let Err(e) = &trucks[d] {
+                return ControlledOutcome {
+                    violation: penalty[d],
+                    ..failed(e.clone())
+                };
             }
-            let (objectives, strokes_mm, violation) = combine(&runs[l], lo, hi);
+            let (objectives, strokes_mm, violation) = combine(&runs[d], lo, hi);
             ControlledOutcome {
                 objectives,
                 strokes_mm,
                 violation,
-                liftoff_s: liftoff[l],
-                mean_power_kw: work[l] / time * 1e-3,
+                liftoff_s: liftoff[d],
+                mean_power_kw: work[d] / time * 1e-3,
                 failed: None,
             }
         })

@@ -2,6 +2,7 @@
 //! checkpoint context it is rebuilt from, the fixed hypervolume frame and
 //! the final key points.
 
+use super::controlled::{ControlTuning, ControlledProblem};
 use super::evaluator::{EvalMode, Evaluator};
 use super::holdout::{attach_roads, road_summaries, roads_markdown, PointRoads, RoadSummary};
 use super::keypoints::{key_points, FrontMember, KeyPoints};
@@ -47,6 +48,11 @@ pub struct StudyContext {
     /// held-out roads; absent: [`DEFAULT_HOLDOUT_FRONT`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub holdout_front: Option<usize>,
+    /// The controlled strut tuned with the eight strut values and its
+    /// constraints; absent: the passive problem. The hardware is the
+    /// truck's `[control]` section, stored with the truck.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlTuning>,
 }
 
 /// Front designs re-run on the held-out roads by default, besides the key
@@ -125,6 +131,9 @@ pub struct TuningStudy {
     /// Front designs re-run on the held-out roads, if given (stored in the
     /// context); `None`: [`DEFAULT_HOLDOUT_FRONT`].
     holdout_front: Option<usize>,
+    /// The controlled problem, when the study tunes controlled struts
+    /// (stored in the context); `None`: the passive problem.
+    control: Option<Box<ControlledProblem>>,
 }
 
 impl TuningStudy {
@@ -178,7 +187,33 @@ impl TuningStudy {
             given_spec: spec,
             holdout_given,
             holdout_front: None,
+            control: None,
         })
+    }
+
+    /// The study of controlled struts on the same training scenarios: the
+    /// controller's parameters tuned with the eight strut values under
+    /// `tuning`'s constraints ([`ControlledProblem`]), with the hardware
+    /// of the truck's `[control]` section. R stays the truck's own passive
+    /// struts (the key point and the hypervolume frame).
+    pub fn with_control(mut self, tuning: ControlTuning) -> Result<TuningStudy> {
+        if self.scenario().cabin_objective != CabinObjective::Unweighted {
+            return Err(Error::invalid(
+                "command line",
+                "--cabin-objective",
+                self.scenario().cabin_objective.name(),
+                "controlled struts are tuned on the unweighted cabin r.m.s. only (leave --cabin-objective out)",
+            ));
+        }
+        let hw = self.problem.evaluator.truck().control.hardware();
+        let problem = ControlledProblem::new(self.problem.evaluator.clone(), tuning, hw)?;
+        self.control = Some(Box::new(problem));
+        Ok(self)
+    }
+
+    /// The controlled problem, if the study tunes controlled struts.
+    pub fn control(&self) -> Option<&ControlledProblem> {
+        self.control.as_deref()
     }
 
     /// Re-runs `n` designs of the final front (spread evenly along the
@@ -197,12 +232,15 @@ impl TuningStudy {
 
     /// Rebuilds the study a checkpoint's context describes.
     pub fn from_study_context(ctx: &StudyContext) -> Result<TuningStudy> {
-        let study = TuningStudy::with_scenarios(
+        let mut study = TuningStudy::with_scenarios(
             &ctx.truck()?,
             &ctx.scenario,
             ctx.robust.clone(),
             ctx.holdout_seeds.clone(),
         )?;
+        if let Some(c) = &ctx.control {
+            study = study.with_control(c.clone())?;
+        }
         match ctx.holdout_front {
             Some(n) => {
                 check_holdout_front(n, "checkpoint", "holdout_front")?;
@@ -230,7 +268,10 @@ impl TuningStudy {
 
     /// The problem the optimiser optimises.
     pub fn optimisation_problem(&self) -> &dyn Problem {
-        &self.problem
+        match &self.control {
+            Some(c) => &**c,
+            None => &self.problem,
+        }
     }
 
     /// The training scenario set (of one scenario for the paper's study).
@@ -257,6 +298,7 @@ impl TuningStudy {
             robust: self.given_spec.clone(),
             holdout_seeds: self.holdout_given.then(|| self.holdout_seeds.clone()),
             holdout_front: self.holdout_front,
+            control: self.control.as_ref().map(|c| c.tuning.clone()),
         }
     }
 
@@ -268,14 +310,26 @@ impl TuningStudy {
     /// Hypervolume in the fixed frame `[0, 2 f(R)]` per objective, i.e. of
     /// the objectives divided by twice R's, against the reference point
     /// `(1, 1, 1)`; 1 would be the whole box.
+    ///
+    /// With the power objective of a controlled study, the fourth axis is
+    /// `[0, 2 P]` with `P` the power limit (or
+    /// [`super::controlled::DEFAULT_MAX_POWER_KW`] without one).
     pub fn hypervolume_fn(&self) -> HypervolumeFn {
-        let scale = self.reference.objectives.map(|v| 2.0 * v);
+        let mut scale: Vec<f64> = self.reference.objectives.map(|v| 2.0 * v).to_vec();
+        if let Some(c) = self.control.as_ref().filter(|c| c.tuning.power_objective) {
+            let p = c
+                .tuning
+                .max_power_kw
+                .unwrap_or(super::controlled::DEFAULT_MAX_POWER_KW);
+            scale.push(2.0 * p);
+        }
+        let reference = vec![1.0; scale.len()];
         Box::new(move |points: &[Vec<f64>]| {
             let scaled: Vec<Vec<f64>> = points
                 .iter()
-                .map(|p| p.iter().zip(scale).map(|(v, s)| v / s).collect())
+                .map(|p| p.iter().zip(&scale).map(|(v, s)| v / s).collect())
                 .collect();
-            hypervolume(&scaled, &[1.0, 1.0, 1.0]).unwrap_or(0.0)
+            hypervolume(&scaled, &reference).unwrap_or(0.0)
         })
     }
 
@@ -308,7 +362,10 @@ impl TuningStudy {
             dir: dir.to_path_buf(),
             problem: SUSPENSION_PROBLEM.into(),
             context: self.context(),
-            columns: tuning_columns(),
+            columns: match &self.control {
+                Some(c) => c.tuning.columns(),
+                None => tuning_columns(),
+            },
             failed_objective: FAILED_OBJECTIVE,
         }
     }
@@ -324,15 +381,33 @@ impl TuningStudy {
         let Some(points) = self.key_points(front) else {
             return Ok(None);
         };
-        let roads = self.point_roads(&points)?;
         let mut json = keypoints_json(&points);
+        let (roads, controlled) = match &self.control {
+            None => {
+                let front_roads = self.front_roads(front)?;
+                if !front_roads.is_empty() {
+                    json["front_holdout"] = front_holdout_json(&front_roads);
+                }
+                (self.point_roads(&points)?, None)
+            }
+            Some(c) => {
+                let k =
+                    super::controlled_outputs::ControlledKeyPoints::of(self, c, &points, front)?;
+                k.attach(&mut json);
+                let held = k.front_holdout(self, c, front, self.holdout_front())?;
+                if !held.is_empty() {
+                    json["front_holdout"] = serde_json::Value::Array(held);
+                }
+                k.write_design_files(dir)?;
+                (k.roads.clone(), Some(k))
+            }
+        };
         attach_roads(&mut json, &roads);
-        let front_roads = self.front_roads(front)?;
-        if !front_roads.is_empty() {
-            json["front_holdout"] = front_holdout_json(&front_roads);
-        }
         haulride_io::write_json(dir.join("keypoints.json"), &json)?;
         let mut markdown = keypoints_markdown(&points, self.reference.violation, front.len());
+        if let Some(k) = &controlled {
+            markdown.push_str(&k.markdown());
+        }
         let spec = self.training_spec();
         let training: Vec<(String, [f64; 3])> = [
             ("R", &points.r),
@@ -432,6 +507,14 @@ fn check_holdout_front(n: usize, source: &str, key: &str) -> Result<()> {
 /// objective (ties by position on the front), both ends included; every
 /// member when the front has at most `n`.
 fn spread_along_cabin(front: &ParetoFront, n: usize) -> Vec<Design> {
+    spread_indices(front, n)
+        .into_iter()
+        .filter_map(|i| Design::from_slice(&front.members[i].x))
+        .collect()
+}
+
+/// The members of `front` [`spread_along_cabin`] picks, by index.
+pub(super) fn spread_indices(front: &ParetoFront, n: usize) -> Vec<usize> {
     let mut order: Vec<usize> = (0..front.members.len()).collect();
     order.sort_by(|&a, &b| {
         let (fa, fb) = (
@@ -440,7 +523,7 @@ fn spread_along_cabin(front: &ParetoFront, n: usize) -> Vec<Design> {
         );
         fa.total_cmp(&fb).then(a.cmp(&b))
     });
-    let picks: Vec<usize> = match (order.len(), n) {
+    match (order.len(), n) {
         (_, 0) | (0, _) => vec![],
         (len, n) if len <= n => order,
         (_, 1) => vec![order[0]],
@@ -451,11 +534,7 @@ fn spread_along_cabin(front: &ParetoFront, n: usize) -> Vec<Design> {
             picked.dedup();
             picked
         }
-    };
-    picks
-        .into_iter()
-        .filter_map(|i| Design::from_slice(&front.members[i].x))
-        .collect()
+    }
 }
 
 /// The `front_holdout` array of `keypoints.json`: per design its eight

@@ -171,21 +171,46 @@ impl Evaluator {
         mode: EvalMode,
         stoppable: bool,
     ) -> Vec<DesignOutcome> {
+        self.evaluate_by(
+            designs,
+            mode.racing,
+            stoppable,
+            |x| *x,
+            |_, road, xs| road.evaluate(mode.kernel, xs),
+        )
+    }
+
+    /// The one evaluation over the set, for designs of any kind `D`:
+    /// `run(j, road, xs)` gives the values (without margin) of the designs
+    /// `xs` on scenario `j`, `road`; `x_of` the eight strut values of a
+    /// design. The spec's margin, racing (if `racing`), the aggregation and
+    /// the stop between scenarios (if `stoppable`) are those of
+    /// [`Evaluator::evaluate_with`], so a controlled design is held to the
+    /// same rules as a passive one.
+    pub(crate) fn evaluate_by<D: Clone + Sync>(
+        &self,
+        designs: &[D],
+        racing: bool,
+        stoppable: bool,
+        x_of: impl Fn(&D) -> Design,
+        run: impl Fn(usize, &RoadScenario, &[D]) -> Vec<ScenarioValue> + Sync,
+    ) -> Vec<DesignOutcome> {
         let n = designs.len();
         let k = self.roads.len();
         let mut values: Vec<Vec<Option<ScenarioValue>>> = vec![vec![None; k]; n];
-        if !mode.racing {
+        if !racing {
             let per_scenario: Vec<Vec<ScenarioValue>> = self
                 .roads
                 .par_iter()
-                .map(|road| {
+                .enumerate()
+                .map(|(j, road)| {
                     if stoppable && crate::stop::requested() {
                         // A stop was asked for: the scenario is not run
                         // and the caller (which checks the request) drops
                         // these values.
                         return designs.iter().map(|_| ScenarioValue::not_run()).collect();
                     }
-                    self.with_margin(road, road.evaluate(mode.kernel, designs))
+                    self.with_margin(road, run(j, road, designs))
                 })
                 .collect();
             for (j, outs) in per_scenario.into_iter().enumerate() {
@@ -199,8 +224,8 @@ impl Evaluator {
                 if alive.is_empty() {
                     break;
                 }
-                let xs: Vec<Design> = alive.iter().map(|&d| designs[d]).collect();
-                let outs = self.with_margin(road, road.evaluate(mode.kernel, &xs));
+                let xs: Vec<D> = alive.iter().map(|&d| designs[d].clone()).collect();
+                let outs = self.with_margin(road, run(j, road, &xs));
                 let mut next = Vec::with_capacity(alive.len());
                 for (&d, v) in alive.iter().zip(outs) {
                     let stays = v.violation_m <= 0.0;
@@ -215,7 +240,7 @@ impl Evaluator {
         designs
             .iter()
             .zip(values)
-            .map(|(x, vals)| self.combine(*x, vals))
+            .map(|(x, vals)| self.combine(x_of(x), vals))
             .collect()
     }
 

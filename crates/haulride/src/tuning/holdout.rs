@@ -114,6 +114,44 @@ pub struct RoadSummary {
     pub worst_excursion_mm: f64,
     /// One row per scenario, in the set's order.
     pub per_scenario: Vec<RoadRow>,
+    /// A controlled design's tyre lift-off and pump power over the
+    /// scenarios that ran; absent for a passive design.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlSummary>,
+}
+
+/// A controlled design's tyre lift-off and pump power over a set of roads
+/// (the `control` object of a `holdout` or `training` summary).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlSummary {
+    /// Tyre lift-off time per scenario (s; the six tyres and both runs).
+    pub tyre_liftoff_s: ObjectiveStats,
+    /// Mean pump power of the truck per scenario (kW).
+    pub mean_power_kw: ObjectiveStats,
+}
+
+impl ControlSummary {
+    /// The summary of an outcome's controlled scenario values; `None` when
+    /// no scenario carries them (a passive design).
+    pub fn of(o: &DesignOutcome) -> Option<ControlSummary> {
+        let values: Vec<_> = o
+            .scenarios
+            .iter()
+            .flatten()
+            .filter(|s| s.failure.is_none())
+            .filter_map(|s| s.control)
+            .collect();
+        if values.is_empty() {
+            return None;
+        }
+        let of = |f: &dyn Fn(&super::outcome::ControlValue) -> f64| {
+            ObjectiveStats::of(&values.iter().map(f).collect::<Vec<_>>())
+        };
+        Some(ControlSummary {
+            tyre_liftoff_s: of(&|v| v.liftoff_s),
+            mean_power_kw: of(&|v| v.mean_power_kw),
+        })
+    }
 }
 
 impl RoadSummary {
@@ -170,6 +208,7 @@ impl RoadSummary {
                 .filter_map(|r| r.worst_excursion_mm)
                 .fold(f64::NEG_INFINITY, f64::max),
             per_scenario: rows,
+            control: ControlSummary::of(o),
         }
     }
 }

@@ -11,13 +11,17 @@
 //! - [`one_road`]: one scenario made ready and the one design evaluation
 //!   on it; [`evaluator`]: the evaluator over a set ([`Evaluator`]), of one
 //!   scenario for a single road; [`outcome`]: what a design achieves;
-//! - [`problem`]: the optimiser's view ([`TuningProblem`]); [`campaign`]:
+//! - [`problem`]: the optimiser's view ([`TuningProblem`]);
+//!   [`controlled`]: the same with controlled struts, the controller's
+//!   parameters tuned with the eight ([`ControlledProblem`]); [`campaign`]:
 //!   the study around it, its checkpoint context and key points;
 //! - [`holdout`], [`keypoints`], [`outputs`]: held-out validation, the key
 //!   points R, E, O, A, B, C and the text outputs.
 
 pub mod aggregate;
 pub mod campaign;
+pub mod controlled;
+pub mod controlled_outputs;
 pub mod evaluator;
 pub mod holdout;
 pub mod keypoints;
@@ -34,15 +38,20 @@ pub use campaign::{
     front_holdout, KeyPointOutputs, StudyContext, TuningStudy, DEFAULT_HOLDOUT_FRONT,
     MAX_HOLDOUT_FRONT, SUSPENSION_PROBLEM,
 };
+pub use controlled::{
+    evaluate_controlled_set, ControlKind, ControlTuning, ControlledDesignOutcome,
+    ControlledProblem, DEFAULT_MAX_POWER_KW,
+};
 pub use evaluator::{EvalMode, Evaluator};
 pub use holdout::{
-    attach_roads, mean_sd, point_roads, road_summaries, roads_markdown, ObjectiveStats, PointRoads,
-    RoadRow, RoadSummary,
+    attach_roads, mean_sd, point_roads, road_summaries, roads_markdown, ControlSummary,
+    ObjectiveStats, PointRoads, RoadRow, RoadSummary,
 };
 pub use keypoints::{key_points, FrontMember, KeyPoints, PAPER_E, PAPER_TABLE4};
 pub use one_road::{combine, RoadScenario};
 pub use outcome::{
-    band_excursion_mm, DesignOutcome, ScenarioValue, FAILED_RUN_PENALTY, NO_EQUILIBRIUM_PENALTY,
+    band_excursion_mm, ControlValue, DesignOutcome, ScenarioValue, FAILED_RUN_PENALTY,
+    NO_EQUILIBRIUM_PENALTY,
 };
 pub use outputs::{keypoints_json, keypoints_markdown, tuning_columns, TABLE4_ROWS};
 pub use problem::{

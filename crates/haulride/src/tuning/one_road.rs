@@ -142,6 +142,17 @@ impl RoadScenario {
         groups.into_iter().flatten().collect()
     }
 
+    /// The road and manoeuvre inputs of run `case` (an index into the
+    /// scenario's runs), built on first use and shared with the passive
+    /// evaluation; or why the case cannot be run.
+    pub(crate) fn drive_table(&self, case: usize) -> std::result::Result<&DriveTable, String> {
+        let tables = self.inputs.get_or_init(|| Arc::new(self.case_inputs()));
+        match &tables[case] {
+            Ok(c) => Ok(&c.table),
+            Err(e) => Err(e.to_string()),
+        }
+    }
+
     /// The inputs of every case of the scenario, or why a case cannot be
     /// run (the filter's error, then the run's checks).
     fn case_inputs(&self) -> Vec<Result<CaseInputs>> {
@@ -194,6 +205,7 @@ impl RoadScenario {
                 violation_m: 0.0,
                 strokes_mm: [f64::NAN; 4],
                 failure: None,
+                control: None,
             })
             .collect();
         // The struts of each design; `None` once a design is out (bad
@@ -359,7 +371,7 @@ pub fn combine(stats: &[Statistics], lo: f64, hi: f64) -> ([f64; 3], [f64; 4], f
 /// travel (the band, or less where the gas volume runs out first), in m
 /// summed over the struts: it grows with how much gas is missing or in
 /// excess.
-fn static_excursion(model: &Model, lo: f64, hi: f64) -> f64 {
+pub(crate) fn static_excursion(model: &Model, lo: f64, hi: f64) -> f64 {
     let loads = crate::model::static_strut_loads(model);
     (0..4)
         .map(|j| {

@@ -34,6 +34,20 @@ pub struct ScenarioValue {
     /// Why the design is infeasible on this scenario beyond its strokes,
     /// if it is.
     pub failure: Option<String>,
+    /// A controlled design's tyre lift-off and pump power on this scenario;
+    /// absent for a passive design.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub control: Option<ControlValue>,
+}
+
+/// What a controlled design's run adds to its values on a scenario
+/// (docs/control.md Section 7).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControlValue {
+    /// Tyre lift-off time, the six tyres and every run summed (s).
+    pub liftoff_s: f64,
+    /// Mean pump power of the truck over every run (kW; 0 without pumps).
+    pub mean_power_kw: f64,
 }
 
 impl ScenarioValue {
@@ -46,6 +60,7 @@ impl ScenarioValue {
             violation_m: FAILED_RUN_PENALTY,
             strokes_mm: [f64::NAN; 4],
             failure: Some("not run: interrupted".into()),
+            control: None,
         }
     }
 
