@@ -503,3 +503,50 @@ fn controlled_outcomes_do_not_depend_on_the_thread_count() {
     // The gains differ, so do the outcomes.
     assert_ne!(one[0].objectives, one[10].objectives);
 }
+
+/// A design that cannot be run fails alone: the other lanes of its group
+/// give the values they give without it, and a design without static
+/// equilibrium carries the passive evaluation's graded penalty.
+#[test]
+fn a_failing_design_leaves_the_rest_of_its_group_unchanged() {
+    use haulride::control::design::ControlDesign;
+    use haulride::control::evaluate::evaluate_controlled;
+    use haulride::input::design::Design;
+    use haulride::tuning::{Evaluator, RunCase, TuningScenario, NO_EQUILIBRIUM_PENALTY};
+    let truck = TruckSpec::cat775();
+    let scenario = TuningScenario {
+        cases: vec![RunCase {
+            load: LoadCase::Empty,
+            speed_kmh: 30.0,
+            duration_s: 4.0,
+        }],
+        road_seed: 7,
+        manoeuvres: Manoeuvres::NONE,
+        ..TuningScenario::default()
+    };
+    let ev = Evaluator::single(&truck, &scenario).unwrap();
+    let r = *Design::of_truck(&truck).values();
+    // The rear gas charge at the top of its range lifts the empty truck's
+    // rear axle off its struts' rest: no static equilibrium.
+    let mut bad = r;
+    bad[1] = 3000.0;
+    let c = ControlDesign::SemiActive(semi(10.0, 10.0, 20.0, 0.5));
+    let good = vec![(r, c.clone()), (r, c.clone())];
+    let mixed = vec![(r, c.clone()), (bad, c.clone()), (r, c)];
+    let hw = ControlHardware::default();
+    let alone = evaluate_controlled(&ev, &good, &hw);
+    let with = evaluate_controlled(&ev, &mixed, &hw);
+    assert!(alone.iter().all(|o| o.failed.is_none()));
+    assert_eq!(with[0], alone[0]);
+    assert_eq!(with[2], alone[1]);
+    let f = &with[1];
+    assert!(
+        f.failed.as_deref().unwrap().contains("equilibrium"),
+        "{f:?}"
+    );
+    assert!(
+        f.violation.is_finite() && f.violation >= NO_EQUILIBRIUM_PENALTY,
+        "{}",
+        f.violation
+    );
+}
