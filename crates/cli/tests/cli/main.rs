@@ -6,6 +6,7 @@ mod advise;
 mod calibrate;
 mod commands;
 mod common;
+mod control;
 mod exposure;
 mod misuse;
 mod optimize;
