@@ -23,7 +23,7 @@ fn advise_json_holds_the_limits_and_agrees_with_sweep() {
         "--shift-hours",
         "8,12",
         "--classes",
-        "C",
+        "A,C",
         "--seeds",
         "1",
         "--duration-s",
@@ -64,9 +64,21 @@ fn advise_json_holds_the_limits_and_agrees_with_sweep() {
         assert!(num(l, "evaluations") >= 1.0);
     }
     let speeds = v["speed_limits"].as_array().unwrap();
-    assert_eq!(speeds.len(), 4);
-    assert!(speeds.iter().all(|l| l["class"] == "C"
-        && ["found", "below_range", "above_range"].contains(&l["status"].as_str().unwrap())));
+    assert_eq!(speeds.len(), 8);
+    assert!(speeds
+        .iter()
+        .all(|l| ["A", "C"].contains(&l["class"].as_str().unwrap())
+            && ["found", "below_range", "above_range"].contains(&l["status"].as_str().unwrap())));
+    // On class A the loaded truck's floor keeps an 8 h shift at the top of
+    // the range: reported there, as beyond it.
+    let a = &speeds[0];
+    assert_eq!(
+        (&a["class"], &a["position"], num(a, "shift_h")),
+        (&"A".into(), &"floor".into(), 8.0)
+    );
+    assert_eq!(a["status"], "above_range", "{a}");
+    assert_eq!(num(a, "speed_kmh"), 60.0);
+    assert!(num(a, "hours") >= 8.0);
 
     // The floor's and the seat's 8 h limits, run by `sweep` at exactly
     // those levels, give the same hours.

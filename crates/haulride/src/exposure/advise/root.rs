@@ -26,13 +26,17 @@ use crate::error::Result;
 
 /// Where the zero lies against the search range.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
 pub enum Bracket {
-    /// Found inside the range.
+    /// Found inside the range (`found`).
+    #[serde(rename = "found")]
     Found,
-    /// `f` is negative already at the range's low end: the root lies below.
+    /// `f` is negative already at the range's low end: the root lies below
+    /// (`below_range`).
+    #[serde(rename = "below_range")]
     Below,
-    /// `f` is positive still at the range's high end: the root lies above.
+    /// `f` is positive still at the range's high end: the root lies above
+    /// (`above_range`).
+    #[serde(rename = "above_range")]
     Above,
 }
 
@@ -166,12 +170,13 @@ mod tests {
 
     #[test]
     fn a_log_line_is_found_in_two_steps() {
-        // T = 5 / g: ln(T / 8) in x = ln g has slope -1.
-        let f = |x: f64| Ok((5.0 / x.exp() / 8.0).ln());
+        // T = 5e-3 / g: ln(T / 8) in x = ln g has slope -1; the root is
+        // g = 5e-3 / 8.
+        let f = |x: f64| Ok((5e-3 / x.exp() / 8.0).ln());
         let r = find_root(f, (1e-6f64).ln(), (0.25f64).ln(), (1e-3f64).ln(), 0.005).unwrap();
         assert_eq!(r.bracket, Bracket::Found);
         assert!(r.evaluations <= 2, "{r:?}");
-        assert!((r.x.exp() / (5.0 / 8.0) - 1.0).abs() < 0.005);
+        assert!((r.x.exp() / (5e-3 / 8.0) - 1.0).abs() < 0.005, "{r:?}");
     }
 
     #[test]
