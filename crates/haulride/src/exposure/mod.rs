@@ -369,8 +369,12 @@ pub fn run_seed(
     })?
     .with_seat(truck.seat.as_ref());
     // The time series are only needed at full rate; keep the decimated
-    // ones sparse.
-    let (_, series) = prepared.run_recorded(&road, &profile, dt, 1.0)?;
+    // ones sparse. The truck's struts as its `[control]` section drives
+    // them (passive struts run the passive loop itself), the accelerometer
+    // noise from the road seed, as `simulate` runs them.
+    let series = prepared
+        .run_recorded_controlled(&road, &profile, dt, 1.0, &truck.control, seed)?
+        .series;
     let floor = SeedRun::of(
         &SeatAxes::from_series(&series, truck.cabin.seat_z_m),
         exposure,

@@ -248,16 +248,13 @@ impl crate::sim::scenario::Prepared {
                 trace: None,
             });
         }
+        // The run's checks before the controller's trace is sized by them.
+        self.recorder(road, profile, dt, output_hz)?;
         let hardware = control.hardware();
         let y0 = self.equilibrium.state();
         let steps = crate::sim::step_count(profile.duration, dt);
-        let mut recorder = self.recorder(road, profile, dt, output_hz)?;
-        let mut both = (
-            LaneStats::<f64, true>::new(&y0, self.seat(), None),
-            crate::sim::ScalarObserver(&mut recorder),
-        );
         let lane = [(&self.model, &y0)];
-        let (control_stats, trace) = match &control.controller {
+        let (stats, series, control_stats, trace) = match &control.controller {
             ControlDesign::Passive => unreachable!("handled above"),
             ControlDesign::SemiActive(p) => {
                 let mut c = SemiActiveLanes::<f64>::new(
@@ -268,8 +265,9 @@ impl crate::sim::scenario::Prepared {
                     noise_seed,
                     true,
                 );
-                self.integrate_with(road, profile, dt, &mut both, &mut c)?;
-                (c.statistics().remove(0), c.trace().cloned())
+                let (stats, series) =
+                    self.run_recorded_with(road, profile, dt, output_hz, &mut c)?;
+                (stats, series, c.statistics().remove(0), c.trace().cloned())
             }
             ControlDesign::Active(p) => {
                 let mut c = ActiveLanes::<f64>::new(
@@ -280,13 +278,14 @@ impl crate::sim::scenario::Prepared {
                     noise_seed,
                     true,
                 );
-                self.integrate_with(road, profile, dt, &mut both, &mut c)?;
-                (c.statistics().remove(0), c.trace().cloned())
+                let (stats, series) =
+                    self.run_recorded_with(road, profile, dt, output_hz, &mut c)?;
+                (stats, series, c.statistics().remove(0), c.trace().cloned())
             }
         };
         Ok(ControlledRun {
-            stats: both.0.finish(1).remove(0),
-            series: recorder.series,
+            stats,
+            series,
             control: Some(control_stats),
             trace,
         })

@@ -85,18 +85,40 @@ impl Prepared {
         dt: f64,
         output_hz: f64,
     ) -> Result<(Statistics, TimeSeries)> {
+        self.run_recorded_with(
+            road,
+            profile,
+            dt,
+            output_hz,
+            &mut crate::model::kernel::Passive,
+        )
+    }
+
+    /// [`Prepared::run_recorded`] with the struts driven by `control`
+    /// (passive struts with [`crate::model::kernel::Passive`]); with the
+    /// truck's suspended seat, the seat rides on the cab floor in the same
+    /// step (its signals in [`TimeSeries::seat`], its statistics in
+    /// `seat_ride`), whatever drives the struts.
+    pub(crate) fn run_recorded_with<C: crate::control::StrutController<f64>>(
+        &self,
+        road: &RoadProfile,
+        profile: &DrivingProfile,
+        dt: f64,
+        output_hz: f64,
+        control: &mut C,
+    ) -> Result<(Statistics, TimeSeries)> {
         let y0 = self.equilibrium.state();
         let mut recorder = self.recorder(road, profile, dt, output_hz)?;
         let stats = LaneStats::<f64, true>::new(&y0, self.seat(), None);
         let Some(seat) = &self.seat else {
             let mut both = (stats, ScalarObserver(&mut recorder));
-            integrate_lane(&self.model, &self.equilibrium, road, profile, dt, &mut both)?;
+            self.integrate_with(road, profile, dt, &mut both, control)?;
             return Ok((both.0.finish(1).remove(0), recorder.series));
         };
         let lanes = SeatLanes::new(seat);
         let ride = SeatRide::<f64>::new(&lanes, self.seat(), None, true);
         let mut all = ((stats, ScalarObserver(&mut recorder)), ride);
-        integrate_lane(&self.model, &self.equilibrium, road, profile, dt, &mut all)?;
+        self.integrate_with(road, profile, dt, &mut all, control)?;
         let ((stats, _), ride) = all;
         let mut stats = stats.finish(1).remove(0);
         stats.seat_ride = ride.finish(1).pop();

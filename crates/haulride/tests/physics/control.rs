@@ -64,7 +64,8 @@ fn control_off_gives_every_passive_sample() {
     use haulride::control::design::ControlDesign;
     use haulride::control::section::ControlSection;
     use haulride::sim::scenario::Prepared;
-    // The truck alone: a controlled run does not ride the suspended seat.
+    // The truck alone (the seat rides a controlled truck as a passive one:
+    // `a_controlled_truck_carries_the_seat_without_feeling_it`).
     let mut truck = TruckSpec::cat775();
     truck.seat = None;
     let profile = DrivingProfile::new(30.0 / 3.6, 8.0, Manoeuvres::NONE).unwrap();
@@ -106,6 +107,64 @@ fn control_off_gives_every_passive_sample() {
         .run_recorded_controlled(&road, &profile, 1e-3, 1000.0, &on, 5)
         .unwrap();
     assert_ne!(run.series, series);
+}
+
+/// The suspended seat rides a controlled truck as it rides a passive one:
+/// the truck's every statistic and sample are those of the controlled run
+/// without a seat, and the seat's own signals and statistics are there.
+#[test]
+fn a_controlled_truck_carries_the_seat_without_feeling_it() {
+    use haulride::control::design::ControlDesign;
+    use haulride::control::section::ControlSection;
+    use haulride::sim::scenario::Prepared;
+    let with_seat = TruckSpec::cat775();
+    assert!(with_seat.seat.is_some());
+    let mut bare = with_seat.clone();
+    bare.seat = None;
+    let profile = DrivingProfile::new(30.0 / 3.6, 8.0, Manoeuvres::NONE).unwrap();
+    let road = generated_road(&bare, 2000e-6, 5, 200.0).unwrap();
+    let sections = [
+        ControlSection {
+            controller: ControlDesign::SemiActive(semi(10.0, 0.0, 0.0, 0.5)),
+            ..Default::default()
+        },
+        ControlSection {
+            controller: ControlDesign::Active(ActiveParams {
+                law: law(8.0, 0.0, 0.0),
+            }),
+            ..Default::default()
+        },
+    ];
+    for section in &sections {
+        let kind = section.controller.kind();
+        let run = |truck: &TruckSpec| {
+            Prepared::new(truck, LoadCase::Empty)
+                .unwrap()
+                .run_recorded_controlled(&road, &profile, 1e-3, 100.0, section, 5)
+                .unwrap()
+        };
+        let (seated, alone) = (run(&with_seat), run(&bare));
+        let mut stats = seated.stats.clone();
+        assert!(
+            stats.seat_ride.is_some() && alone.stats.seat_ride.is_none(),
+            "{kind}"
+        );
+        stats.seat_ride = None;
+        assert_eq!(stats, alone.stats, "{kind}");
+        let signals = seated.series.seat.clone().expect("the seat's signals");
+        assert_eq!(
+            signals.pan_accel.len(),
+            seated.series.seat_accel.len(),
+            "{kind}"
+        );
+        let mut series = seated.series.clone();
+        series.seat = None;
+        assert_eq!(series, alone.series, "{kind}");
+        assert_eq!(seated.control, alone.control, "{kind}");
+        // The pan moves, and not as the floor does.
+        assert!(signals.pan_accel.iter().any(|a| a.abs() > 0.1), "{kind}");
+        assert_ne!(signals.pan_accel, seated.series.seat_accel, "{kind}");
+    }
 }
 
 fn kernels() -> Vec<Kernel> {
