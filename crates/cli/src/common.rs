@@ -403,6 +403,12 @@ pub fn interrupted() -> bool {
     INTERRUPTED.load(std::sync::atomic::Ordering::SeqCst)
 }
 
+/// Asks the run to stop as a first Ctrl-C asks the optimiser: at the end of
+/// its current generation, with a checkpoint (for `study --stop-at`).
+pub fn request_interrupt() {
+    INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
 /// Installs the handler of a resumable run: the first Ctrl-C asks the run
 /// to finish its current `step` ("generation", "iteration") and write a
 /// checkpoint; a second one exits at once (code 130), the last checkpoint

@@ -9,6 +9,7 @@ use haulride::paper::{run_study, Stage, StudyObserver, StudySettings};
 use haulride::tuning::{CabinObjective, StudyContext};
 use haulride_optim::runner::{Checkpoint, Flow, HistoryRow};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 /// Options of `study`.
@@ -68,37 +69,84 @@ pub struct Args {
 }
 
 /// A bar over the stages: validation, each generation, R and O, the
-/// exposure map, report; and the stage at which to stop as if interrupted
-/// (for testing resume).
-struct Bar(ProgressBar, Option<StopAt>);
+/// exposure map, report; a line per stage on standard error where the bar
+/// is not drawn (not a terminal); and the stage at which to stop as if
+/// interrupted (for testing resume).
+struct Bar {
+    bar: ProgressBar,
+    stop_at: Option<StopAt>,
+    /// Print `study stage: LABEL` lines (standard error is not a terminal).
+    lines: bool,
+}
 
-/// Where `--stop-at` stops a study as an interrupt there would.
+/// Where `--stop-at` stops a study as an interrupt there would: a stop is
+/// asked for as the stage starts (`holdout`: as the last generation ends,
+/// so the held-out validation is under way).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 enum StopAt {
+    /// The paper's validation (before the first checkpoint).
+    Validation,
+    /// The optimisation's first generation.
+    Optimisation,
     /// After the last generation, in the held-out validation.
     Holdout,
-    /// At the start of the exposure map.
+    /// The R and O runs.
+    Designs,
+    /// The exposure map.
     Exposure,
+    /// The figures and report.
+    Report,
+}
+
+impl StopAt {
+    /// The study stage this stop is asked for at, if it is asked for at a
+    /// stage's start.
+    fn stage(self) -> Option<Stage> {
+        match self {
+            StopAt::Validation => Some(Stage::Validation),
+            StopAt::Optimisation => Some(Stage::Optimisation),
+            StopAt::Holdout => None,
+            StopAt::Designs => Some(Stage::Designs),
+            StopAt::Exposure => Some(Stage::Exposure),
+            StopAt::Report => Some(Stage::Report),
+        }
+    }
 }
 
 impl StudyObserver for Bar {
     fn stage(&mut self, stage: Stage) {
-        if stage == Stage::Exposure && self.1 == Some(StopAt::Exposure) {
-            haulride::stop::request();
+        if self.lines {
+            errln!("study stage: {}", stage.label());
+        }
+        if self.stop_at.and_then(StopAt::stage) == Some(stage) {
+            if stage == Stage::Optimisation {
+                // As Ctrl-C: the first generation is finished and
+                // checkpointed.
+                crate::common::request_interrupt();
+            } else {
+                haulride::stop::request();
+            }
         }
         // The stage before is done (the generations count themselves).
         if matches!(stage, Stage::Optimisation | Stage::Exposure | Stage::Report) {
-            self.0.inc(1);
+            self.bar.inc(1);
         }
-        self.0.set_message(stage.label());
+        self.bar.set_message(stage.label());
     }
 
     fn generation(&mut self, row: &HistoryRow, gens: usize) -> Flow {
-        if row.generation >= gens && self.1 == Some(StopAt::Holdout) {
+        if row.generation >= gens && self.stop_at == Some(StopAt::Holdout) {
             haulride::stop::request();
         }
-        self.0.inc(1);
-        self.0.set_message(format!(
+        if self.lines {
+            errln!(
+                "study generation: {}/{gens}, {} designs",
+                row.generation,
+                row.evaluations
+            );
+        }
+        self.bar.inc(1);
+        self.bar.set_message(format!(
             "optimisation: generation {}/{gens}, {} designs, {:.0} % feasible, front {}",
             row.generation,
             row.evaluations,
@@ -207,9 +255,24 @@ pub fn run(a: Args) -> Result<()> {
     settings.holdout_front = a.holdout.holdout_front;
     settings.resume = a.resume;
     let mut done_gens = 0;
+    let checkpoint_file = a.out.join("optimize").join("checkpoint.json");
     if a.resume {
+        if !checkpoint_file.exists() {
+            return Err(crate::error::CliError::usage(
+                "--resume",
+                a.out.display(),
+                format!(
+                    "{} does not exist: the study stopped before its first generation was \
+                     checkpointed (in the validation or the initial population), so there is \
+                     nothing to continue; start it again with `haulride study --force --out {}` \
+                     and the options it was started with",
+                    checkpoint_file.display(),
+                    a.out.display()
+                ),
+            ));
+        }
         // Size the progress bar by the checkpoint's budget.
-        let cp = Checkpoint::read(&a.out.join("optimize").join("checkpoint.json"))?;
+        let cp = Checkpoint::read(&checkpoint_file)?;
         check_resume_options(&a, &cp)?;
         settings.pop = cp.settings.pop;
         settings.gens = cp.settings.gens;
@@ -259,9 +322,31 @@ pub fn run(a: Args) -> Result<()> {
     bar.enable_steady_tick(std::time::Duration::from_millis(250));
     // The optimiser reports the checkpoint's last generation once more.
     bar.set_position(done_gens.saturating_sub(1) as u64);
-    let mut observer = Bar(bar, a.stop_at);
-    let Some(outcome) = run_study(&settings, &mut observer)? else {
-        observer.0.abandon();
+    let mut observer = Bar {
+        bar,
+        stop_at: a.stop_at,
+        lines: !a.quiet && !std::io::stderr().is_terminal(),
+    };
+    let outcome = match run_study(&settings, &mut observer) {
+        Ok(outcome) => outcome,
+        Err(e @ haulride::error::Error::Interrupted(_)) if !checkpoint_file.exists() => {
+            observer.bar.abandon();
+            return Err(crate::error::CliError::hinted(
+                e,
+                format!(
+                    "no generation was checkpointed yet, so there is nothing to resume; start \
+                     the study again with `haulride study --force --out {}` and the same options",
+                    a.out.display()
+                ),
+            ));
+        }
+        Err(e) => {
+            observer.bar.abandon();
+            return Err(e.into());
+        }
+    };
+    let Some(outcome) = outcome else {
+        observer.bar.abandon();
         errln!(
             "stopped during the optimisation; the checkpoint is in {}/optimize; continue with\n  haulride study --resume --out {}",
             a.out.display(),
@@ -270,7 +355,7 @@ pub fn run(a: Args) -> Result<()> {
         drop(lock);
         std::process::exit(130);
     };
-    observer.0.finish_and_clear();
+    observer.bar.finish_and_clear();
     if !a.quiet {
         let m = &outcome.data.meta;
         outln!(

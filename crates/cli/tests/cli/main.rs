@@ -6,6 +6,7 @@ mod calibrate;
 mod commands;
 mod common;
 mod exposure;
+mod interrupts;
 mod misuse;
 mod optimize;
 mod readme_maps;

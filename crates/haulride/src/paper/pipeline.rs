@@ -2,6 +2,14 @@
 //! the R-vs-O runs, the exposure map, the report), with every result saved
 //! on the way (see [`super::data`]); the stages' own simulations are in
 //! [`super::stages`].
+//!
+//! Every stage is entered through one function (`Stages::enter`), which
+//! tells the observer and honours a stop asked for ([`crate::stop`]) since the stage
+//! before began: a study stops at the next stage boundary at the latest
+//! (the optimisation at the end of its generation, the held-out validation
+//! and the exposure map between their runs), with the files of the stages
+//! done kept and nothing of the stopped one written. A stage added to the
+//! chain gets this by being entered the same way.
 
 use super::data::{files, StageTimes, StudyData, StudyMeta};
 use super::report::{build_report, ReportFiles};
@@ -140,6 +148,43 @@ pub trait StudyObserver {
     fn generation(&mut self, row: &HistoryRow, gens: usize) -> Flow;
 }
 
+/// The chain of stages a study goes through: each is entered with
+/// [`Stages::enter`], the one place that honours a stop asked for
+/// ([`crate::stop::requested`]) between stages.
+struct Stages<'a> {
+    observer: &'a mut dyn StudyObserver,
+    /// The stage running, if one started.
+    current: Option<Stage>,
+}
+
+impl<'a> Stages<'a> {
+    fn new(observer: &'a mut dyn StudyObserver) -> Self {
+        Stages {
+            observer,
+            current: None,
+        }
+    }
+
+    /// Starts `stage`: ends the study with [`Error::Interrupted`] naming
+    /// the stage that ran if a stop was asked for during it, else tells the
+    /// observer and ends it naming `stage` if the observer asked for one.
+    fn enter(&mut self, stage: Stage) -> Result<()> {
+        self.check()?;
+        self.current = Some(stage);
+        self.observer.stage(stage);
+        self.check()
+    }
+
+    /// [`Error::Interrupted`] naming the stage running if a stop was asked for.
+    fn check(&self) -> Result<()> {
+        if crate::stop::requested() {
+            let stage = self.current.map_or("the start", Stage::label);
+            return Err(Error::Interrupted(stage.to_string()));
+        }
+        Ok(())
+    }
+}
+
 /// An observer that ignores everything.
 pub struct Silent;
 
@@ -219,7 +264,8 @@ pub fn run_study(
     remove_if_present(&opt_dir.join("keypoints.md"))?;
     remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON))?;
 
-    observer.stage(Stage::Validation);
+    let mut stages = Stages::new(observer);
+    stages.enter(Stage::Validation)?;
     let t = Instant::now();
     // A robust study validates on its first training road.
     let validation_seed = robust
@@ -229,7 +275,7 @@ pub fn run_study(
     run_validation(truck, validation_seed, dir)?;
     let validation_s = t.elapsed().as_secs_f64();
 
-    observer.stage(Stage::Optimisation);
+    stages.enter(Stage::Optimisation)?;
     let mut study = TuningStudy::with_scenarios(truck, &scenario, robust, holdout_seeds)?;
     if let Some(n) = holdout_front {
         study = study.with_holdout_front(n)?;
@@ -251,7 +297,7 @@ pub fn run_study(
         }
     };
     let campaign_files = study.campaign_files(&opt_dir);
-    let mut on_generation = |row: &HistoryRow, gens: usize| observer.generation(row, gens);
+    let mut on_generation = |row: &HistoryRow, gens: usize| stages.observer.generation(row, gens);
     if drive(&mut campaign, &campaign_files, &mut on_generation)? == Ending::Stopped {
         return Ok(None);
     }
@@ -263,7 +309,7 @@ pub fn run_study(
     // The campaign's own wall time, earlier sessions of a resumed run included.
     let optimisation_s = summary.wall_s;
 
-    observer.stage(Stage::Designs);
+    stages.enter(Stage::Designs)?;
     let t = Instant::now();
     let evaluator = study.evaluator();
     let mut points = vec![("R", Design::of_truck(truck))];
@@ -273,15 +319,16 @@ pub fn run_study(
     run_designs(evaluator, &points, dir)?;
     let designs_s = t.elapsed().as_secs_f64();
 
-    observer.stage(Stage::Exposure);
+    stages.enter(Stage::Exposure)?;
     let t = Instant::now();
     // A resumed study names the truck as the run that started it did when
-    // the truck is the one given (the preset or the same file).
+    // the truck is the one given (the preset or the same file); else as
+    // the checkpoint's.
     let truck_label =
         if !settings.resume || settings.truck.to_toml_string() == truck.to_toml_string() {
             settings.truck_source.clone()
         } else {
-            truck.name.clone()
+            format!("the truck of the resumed checkpoint ({})", truck.name)
         };
     // A design the map cannot run (no equilibrium on a road, a run that
     // fails) leaves the map out; the study's other results stand.
@@ -297,11 +344,7 @@ pub fn run_study(
     let meta = StudyMeta {
         haulride_version: env!("CARGO_PKG_VERSION").to_string(),
         truck: truck.name.clone(),
-        truck_source: if settings.resume {
-            "the truck of the resumed checkpoint".to_string()
-        } else {
-            settings.truck_source.clone()
-        },
+        truck_source: truck_label.clone(),
         budget: budget_name(campaign.settings.pop, campaign.settings.gens).to_string(),
         stroke_band_mm: evaluator.stroke_band_mm(),
         bounds: evaluator
@@ -328,11 +371,14 @@ pub fn run_study(
     };
     write_json(dir.join(files::META), &meta)?;
 
-    observer.stage(Stage::Report);
+    stages.enter(Stage::Report)?;
     // The report is built from the files just written, exactly as
     // `haulride report --from DIR` builds it.
     let data = StudyData::read(dir)?;
     let files = build_report(&data, dir, settings.png)?;
+    // A stop asked for during the report ends the study as one in any
+    // other stage does (the report is rebuilt by `--resume`).
+    stages.check()?;
     Ok(Some(StudyOutcome { data, files }))
 }
 
