@@ -129,12 +129,13 @@ pub fn run(a: Args) -> Result<()> {
             .sum::<f64>()
             * f.seeds.len() as f64;
         let runs_per_eval = 2.0 * f.scenarios_used().len() as f64 * f.seeds.len() as f64;
-        crate::budget::Estimate {
-            what: "calibrate",
-            runs: evaluations * runs_per_eval,
-            simulated_s: evaluations * per_eval,
-        }
-        .check(
+        crate::budget::check(
+            &crate::budget::Estimate {
+                what: "calibrate",
+                runs: evaluations * runs_per_eval,
+                simulated_s: evaluations * per_eval,
+                memory_bytes: 0.0,
+            },
             "--targets",
             &a.targets
                 .as_ref()

@@ -63,7 +63,8 @@ pub struct Args {
 const BATCH_PER_THREAD: usize = 16;
 
 /// The designs of a CSV file; errors name the file, line and column.
-/// Each design comes with its line in the file.
+/// Each design comes with its line in the file; a row that repeats an
+/// earlier one (all eight values equal) is refused naming both lines.
 pub fn read_designs(path: &Path) -> haulride::error::Result<Vec<(u64, Design)>> {
     let file = path.display().to_string();
     let parse_err = |message: String| Error::Parse {
@@ -104,6 +105,8 @@ pub fn read_designs(path: &Path) -> haulride::error::Result<Vec<(u64, Design)>> 
         })
         .collect::<haulride::error::Result<Vec<usize>>>()?;
     let mut designs = vec![];
+    // The first line of each design, to refuse a repeated one.
+    let mut seen = std::collections::HashMap::new();
     for record in reader.records() {
         let record = record.map_err(|e| {
             let hint = match e.kind() {
@@ -136,6 +139,14 @@ pub fn read_designs(path: &Path) -> haulride::error::Result<Vec<(u64, Design)>> 
                 }
             };
         }
+        let bits = x.map(f64::to_bits);
+        if let Some(&first) = seen.get(&bits) {
+            return Err(parse_err(format!(
+                "line {line} repeats the design of line {first} (all eight values equal): each \
+                 design is evaluated once, so remove the repeated row"
+            )));
+        }
+        seen.insert(bits, line);
         designs.push((line, Design::new(x)));
     }
     if designs.is_empty() {
@@ -240,12 +251,13 @@ pub fn run(a: Args) -> Result<()> {
         * (spec.set.len() / spec.set.groups.len().max(1)) as f64;
     let runs_per_design = (spec.set.groups.iter().map(Vec::len).sum::<usize>()
         * (spec.set.len() / spec.set.groups.len().max(1))) as f64;
-    crate::budget::Estimate {
-        what: "eval-batch",
-        runs: runs_per_design * designs.len() as f64,
-        simulated_s: per_design * designs.len() as f64,
-    }
-    .check(
+    crate::budget::check(
+        &crate::budget::Estimate {
+            what: "eval-batch",
+            runs: runs_per_design * designs.len() as f64,
+            simulated_s: per_design * designs.len() as f64,
+            memory_bytes: 0.0,
+        },
         "--designs",
         &format!("{} designs", designs.len()),
         a.yes,

@@ -127,15 +127,18 @@ pub fn run(a: Args) -> Result<()> {
     }
     let f = &report.fitted;
     let class = if f.iso8608_like {
-        format!("ISO 8608 class {}", f.class)
+        format!(
+            "ISO 8608 {}",
+            haulride::road::Iso8608Class::level_label(f.gd0_m3)
+        )
     } else {
         "not ISO 8608-like, so no class (see the warnings)".to_string()
     };
     outln!(
-        "  fitted G_d(n0) = {:.0}e-6 m^3 (left {:.0}e-6, right {:.0}e-6), {class}",
-        f.gd0_m3 * 1e6,
-        f.left_gd0_m3 * 1e6,
-        f.right_gd0_m3 * 1e6,
+        "  fitted G_d(n0) = {} m^3 (left {}, right {}), {class}",
+        haulride::road::Iso8608Class::level_text(f.gd0_m3),
+        haulride::road::Iso8608Class::level_text(f.left_gd0_m3),
+        haulride::road::Iso8608Class::level_text(f.right_gd0_m3),
     );
     outln!(
         "  IRI (golden quarter-car, ASTM E1926) {:.2} m/km left, {:.2} m/km right",

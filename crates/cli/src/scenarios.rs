@@ -202,19 +202,14 @@ impl HoldoutArgs {
     }
 
     /// Checks the held-out validation's size before any work: each of the
-    /// five key points runs the paper's two 50 s load cases on every road
-    /// ([`crate::budget`]).
+    /// five key points runs the paper's two 50 s load cases on every road,
+    /// whose drive tables are held together ([`haulride::budget::holdout`]).
     pub fn check_budget(&self, yes: bool, quiet: bool) -> crate::error::Result<()> {
         let Some(seeds) = self.seeds()? else {
             return Ok(());
         };
-        let runs = 5.0 * 2.0 * seeds.to_vec().len() as f64;
-        crate::budget::Estimate {
-            what: "the held-out validation",
-            runs,
-            simulated_s: runs * 50.0,
-        }
-        .check(
+        crate::budget::check(
+            &haulride::budget::holdout(seeds.to_vec().len()),
             "--holdout-seeds",
             self.holdout_seeds.as_deref().unwrap_or(""),
             yes,

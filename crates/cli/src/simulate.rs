@@ -154,6 +154,7 @@ fn seat_axes_report(e: &TriaxialEvaluation, seat_z_m: f64) -> SeatAxesReport {
 pub fn run(a: Args) -> Result<()> {
     let truck = a.truck.read()?;
     let load = a.load;
+    load.check(&truck, "command line", "--load")?;
     let speed = positive("--speed-kmh", a.speed_kmh, 144.0, "km/h")? / 3.6;
     let duration = positive("--duration-s", a.duration_s, 1e5, "s")?;
     let dt = a.dt;

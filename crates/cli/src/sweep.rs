@@ -102,7 +102,67 @@ fn paper_o() -> Design {
     Design::new(std::array::from_fn(|i| PAPER_TABLE4[i][1]))
 }
 
-fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, Design)> {
+/// Refuses key points of another truck than `truck`: the run's
+/// `checkpoint.json` beside the key points names the truck it optimised;
+/// without one, key point R (the struts of the run's truck) must be
+/// `truck`'s struts.
+fn same_truck_as_keypoints(
+    path: &std::path::Path,
+    v: &serde_json::Value,
+    truck: &haulride::input::truck::TruckSpec,
+) -> Result<()> {
+    let checkpoint = path.with_file_name("checkpoint.json");
+    let given = truck.name.as_str();
+    if checkpoint.exists() {
+        let cp = haulride_optim::runner::Checkpoint::read(&checkpoint)?;
+        let file = checkpoint.display().to_string();
+        let ctx = haulride::tuning::StudyContext::from_value(&cp.context, &file)?;
+        let theirs = ctx.truck()?;
+        if theirs.to_toml_string() != truck.to_toml_string() {
+            return Err(CliError::usage(
+                "--keypoints",
+                path.display(),
+                format!(
+                    "holds the key points of the truck `{}` (as {file} says), not of the truck \
+                     of this sweep, `{given}` ({}); give the truck the run optimised with --truck",
+                    theirs.name,
+                    if theirs.name == given {
+                        "same name, other values"
+                    } else {
+                        "another truck"
+                    }
+                ),
+            ));
+        }
+        return Ok(());
+    }
+    let own = Design::of_truck(truck);
+    let r = haulride::paper::data::key_point(v, "R").and_then(|k| k.x);
+    if let Some(r) = r {
+        if r.values() != own.values() {
+            return Err(CliError::usage(
+                "--keypoints",
+                path.display(),
+                format!(
+                    "holds the key points of another truck: its design R (the struts of the \
+                     truck it optimised, P_g0f {} kPa, P_g0r {} kPa) is not the struts of the \
+                     truck of this sweep, `{given}` (P_g0f {} kPa, P_g0r {} kPa); give the truck \
+                     the run optimised with --truck",
+                    r.values()[0],
+                    r.values()[1],
+                    own.values()[0],
+                    own.values()[1]
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn design_o(
+    keypoints: &Option<PathBuf>,
+    truck: &haulride::input::truck::TruckSpec,
+) -> Result<(String, Design)> {
     let Some(path) = keypoints else {
         return Ok(("O".into(), paper_o()));
     };
@@ -111,6 +171,7 @@ fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, Design)> {
         file: path.display().to_string(),
         message: e.to_string(),
     })?;
+    same_truck_as_keypoints(path, &v, truck)?;
     let o = haulride::paper::data::key_point(&v, "O")
         .and_then(|k| k.x)
         .ok_or_else(|| {
@@ -122,6 +183,32 @@ fn design_o(keypoints: &Option<PathBuf>) -> Result<(String, Design)> {
             )
         })?;
     Ok(("O".into(), o))
+}
+
+/// A grid error in the words of the command line (`--loads` for the
+/// library's `loads`).
+fn sweep_flag(e: Error) -> CliError {
+    let Error::InvalidValue {
+        source_name,
+        key,
+        value,
+        allowed,
+    } = &e
+    else {
+        return e.into();
+    };
+    let flag = match key.as_str() {
+        "levels" => "--classes/--iri/--gd0",
+        "speeds_kmh" => "--speeds-kmh",
+        "loads" => "--loads",
+        "seeds" => "--seeds",
+        "designs" => "--designs",
+        _ => return e.into(),
+    };
+    if source_name != "sweep" {
+        return e.into();
+    }
+    CliError::usage(flag, value, allowed.clone())
 }
 
 pub fn run(a: Args) -> Result<()> {
@@ -184,7 +271,7 @@ pub fn run(a: Args) -> Result<()> {
         Ok(match s {
             "R" | "r" => design("R", truck.clone()),
             "O" | "o" => {
-                let (name, x) = design_o(&a.keypoints)?;
+                let (name, x) = design_o(&a.keypoints, &truck)?;
                 design(&name, x.apply(&truck, "design O")?)
             }
             file => {
@@ -204,14 +291,16 @@ pub fn run(a: Args) -> Result<()> {
     spec.seeds = seeds;
     spec.duration_s = a.duration_s;
     spec.exposure.daily_exposure_h = exposure_h;
+    spec.validate().map_err(|e| sweep_flag(e))?;
 
     let runs = (spec.cell_count() * spec.seeds.len()) as f64;
-    crate::budget::Estimate {
-        what: "sweep",
-        runs,
-        simulated_s: runs * spec.duration_s,
-    }
-    .check(
+    crate::budget::check(
+        &crate::budget::Estimate {
+            what: "sweep",
+            runs,
+            simulated_s: runs * spec.duration_s,
+            memory_bytes: 0.0,
+        },
         "--seeds",
         &format!(
             "{} with {} cells of {} s",

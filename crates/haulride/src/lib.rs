@@ -52,6 +52,7 @@
 // docs/model.md writes them; iterator chains would hide that correspondence.
 #![allow(clippy::needless_range_loop)]
 
+pub mod budget;
 pub mod calibrate;
 pub mod comfort;
 pub mod control;

@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 /// An uninterrupted `study --quick`, run once for the tests of this file.
-fn reference() -> &'static Path {
+pub fn reference() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
         let dir = fresh_dir("int-reference");

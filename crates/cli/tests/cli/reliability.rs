@@ -534,14 +534,47 @@ fn sigint_stops_eval_batch_with_its_rows_kept_and_resume_finishes_it_identically
 #[test]
 fn long_commands_print_their_estimate_and_refuse_past_the_limit_unless_yes() {
     let dir = empty_dir("rel-budget");
-    // A sweep of 64 cells x 3 seeds of 10^6 s each: refused before any run.
+    // A sweep of 64 cells x 100 seeds of 10^4 s each (a grid of days):
+    // refused before any run.
     let out = dir.join("sweep");
     let o = out.to_str().unwrap();
-    let (code, _, err) = haulride(&["sweep", "--duration-s", "1000000", "--out", o]);
+    let seeds: Vec<String> = (1..=100).map(|s| s.to_string()).collect();
+    let seeds = seeds.join(",");
+    let (code, _, err) = haulride(&[
+        "sweep",
+        "--duration-s",
+        "10000",
+        "--seeds",
+        &seeds,
+        "--out",
+        o,
+    ]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("about 192 truck runs") && err.contains("1.920e8 s") && err.contains("--yes"),
+        err.contains("about 6400 truck runs") && err.contains("6.400e7 s") && err.contains("--yes"),
         "{err}"
+    );
+    // 10 000 held-out roads: within the driving limit, but their drive
+    // tables (8 MB per road and load, held together) are not.
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--holdout-seeds",
+        "10000",
+        "--out",
+        dir.join("opt").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("`--holdout-seeds` = 10000")
+            && err.contains("about 100000 truck runs")
+            && err.contains("160000 MB of drive tables")
+            && err.contains("limit of 4000 MB")
+            && err.contains("--yes"),
+        "{err}"
+    );
+    assert!(
+        !dir.join("opt").exists(),
+        "refused before the folder is claimed"
     );
     // eval-batch prints its estimate.
     let d = designs(&dir, 3);
@@ -581,5 +614,137 @@ fn long_commands_print_their_estimate_and_refuse_past_the_limit_unless_yes() {
         err.contains("calibrate: about") && err.contains("--yes"),
         "{err}"
     );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// Values that cannot be, refused before any run: a payload beyond what
+/// the truck carries, a level, speed, load, seed or design given twice in
+/// a sweep, key points of another truck, a repeated eval-batch row; and a
+/// road level far below class A named so, not "class A".
+#[test]
+fn payloads_sweep_grids_keypoints_and_road_levels_are_checked_as_values() {
+    let dir = empty_dir("rel-values");
+    let o = dir.join("sweep");
+    let o = o.to_str().unwrap();
+    // 1.2 times the preset's 64 t.
+    for args in [
+        vec!["simulate", "--load", "999", "--duration-s", "10"],
+        vec!["sweep", "--loads", "999", "--out", o],
+    ] {
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(
+            err.contains("999 t")
+                && err.contains("from 0 to 76.8 t")
+                && err.contains("payload.m_p_kg` = 64 t")
+                && err.contains("--load"),
+            "{err}"
+        );
+        assert!(!err.contains("equilibrium"), "{err}");
+    }
+    let (code, _, err) = haulride(&["simulate", "--load", "76.8", "--duration-s", "10"]);
+    assert_eq!(code, 0, "the ceiling itself is allowed: {err}");
+    for (flag, value, named) in [
+        ("--classes", "C,D,C", "class C"),
+        ("--gd0", "0.001,0.001", "G_d 1000e-6"),
+        ("--speeds-kmh", "10,20,10", "10"),
+        ("--loads", "loaded,64", "64 t"),
+        ("--seeds", "1,2,1", "1"),
+        ("--designs", "R,R", "R"),
+    ] {
+        let (code, _, err) = haulride(&["sweep", flag, value, "--out", o]);
+        assert_eq!(code, 2, "{flag} {value}: {err}");
+        assert!(
+            err.contains(&format!("= {named} is not allowed")) && err.contains("given twice"),
+            "{flag} {value}: {err}"
+        );
+        assert!(
+            !err.contains("estimate of"),
+            "refused before the estimate: {err}"
+        );
+    }
+    // Key points of another truck: named from the run's checkpoint beside
+    // them, or from their design R without one.
+    let study = crate::interrupts::reference();
+    let preset = read(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/cat775.toml"));
+    let heavier = dir.join("heavier.toml");
+    std::fs::write(
+        &heavier,
+        preset
+            .replace("m_b0_kg = 29700.0", "m_b0_kg = 31000.0")
+            .replace(
+                "name = \"CAT 775 (haulride calibrated preset)\"",
+                "name = \"Heavier 775\"",
+            ),
+    )
+    .unwrap();
+    let kp = study.join("optimize/keypoints.json");
+    let (code, _, err) = haulride(&[
+        "sweep",
+        "--keypoints",
+        kp.to_str().unwrap(),
+        "--truck",
+        heavier.to_str().unwrap(),
+        "--out",
+        o,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("key points of the truck `CAT 775 (haulride calibrated preset)`")
+            && err.contains("`Heavier 775`"),
+        "{err}"
+    );
+    let alone = dir.join("keypoints.json");
+    std::fs::copy(&kp, &alone).unwrap();
+    let stiffer = dir.join("stiffer.toml");
+    std::fs::write(
+        &stiffer,
+        preset.replacen("P_g0_kpa = 2600.0", "P_g0_kpa = 2900.0", 1),
+    )
+    .unwrap();
+    let (code, _, err) = haulride(&[
+        "sweep",
+        "--keypoints",
+        alone.to_str().unwrap(),
+        "--truck",
+        stiffer.to_str().unwrap(),
+        "--out",
+        o,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("another truck")
+            && err.contains("P_g0f 2600 kPa")
+            && err.contains("P_g0f 2900 kPa"),
+        "{err}"
+    );
+    // A repeated design row.
+    let d = dir.join("repeated.csv");
+    std::fs::write(
+        &d,
+        format!("{HEADER}\n2600,1800,5.18,3.11,15.9,15.9,4.5,7.3\n2500,1800,5.18,3.11,15.9,15.9,4.5,7.3\n2600,1800,5.18,3.11,15.9,15.9,4.5,7.3\n"),
+    )
+    .unwrap();
+    let (code, _, err) = haulride(&[
+        "eval-batch",
+        "--designs",
+        d.to_str().unwrap(),
+        "--out",
+        dir.join("r.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("line 4 repeats the design of line 2"), "{err}");
+    // A level far below class A.
+    let r = dir.join("smooth.csv");
+    let (code, out, err) = haulride(&["road", "--gd0", "1e-9", "--out", r.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("below class A") && !out.contains("class A)"),
+        "{out}"
+    );
+    assert!(out.contains("1.00e-9"), "the level keeps its digits: {out}");
+    let (code, out, _) = haulride(&["road", "--gd0", "1e-5", "--out", r.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    assert!(out.contains("(class A)"), "{out}");
     let _ = std::fs::remove_dir_all(dir);
 }

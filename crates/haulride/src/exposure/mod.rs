@@ -185,10 +185,48 @@ impl SweepSpec {
         out
     }
 
-    fn validate(&self) -> Result<()> {
+    /// Checks the grid before anything runs: not empty, speeds, levels and
+    /// the duration in range, no level, speed, load, seed or design given
+    /// twice (it would be one cell counted twice), every payload within
+    /// what each design's truck carries ([`LoadCase::check`]).
+    pub fn validate(&self) -> Result<()> {
         let bad = |field: &str, value: String, allowed: &str| {
             Err(Error::invalid("sweep", field, value, allowed))
         };
+        fn twice<T, K: PartialEq>(items: &[T], key: impl Fn(&T) -> K) -> Option<&T> {
+            let keys: Vec<K> = items.iter().map(&key).collect();
+            (1..items.len())
+                .find(|&i| keys[..i].contains(&keys[i]))
+                .map(|i| &items[i])
+        }
+        let given_twice = "is given twice: each value is one row or column of the map";
+        if let Some(l) = twice(&self.levels, |l| {
+            l.gd0_m3().map(f64::to_bits).map_err(|_| l.label())
+        }) {
+            return bad("levels", l.label(), given_twice);
+        }
+        if let Some(v) = twice(&self.speeds_kmh, |v| v.to_bits()) {
+            return bad("speeds_kmh", v.to_string(), given_twice);
+        }
+        let rated = self.designs.first().map_or(0.0, |d| d.truck.payload.m_p_kg);
+        if let Some(l) = twice(&self.loads, |l| l.payload_kg(rated).to_bits()) {
+            return bad("loads", l.to_string(), given_twice);
+        }
+        if let Some(s) = twice(&self.seeds, |s| *s) {
+            return bad(
+                "seeds",
+                s.to_string(),
+                "is given twice: each seed is one road",
+            );
+        }
+        if let Some(d) = twice(&self.designs, |d| d.name.clone()) {
+            return bad("designs", d.name.clone(), "is given twice");
+        }
+        for d in &self.designs {
+            for l in &self.loads {
+                l.check(&d.truck, "sweep", "loads")?;
+            }
+        }
         if self.cell_count() == 0 {
             return bad(
                 "grid",

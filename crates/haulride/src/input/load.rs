@@ -15,7 +15,45 @@ pub enum LoadCase {
     Payload(f64),
 }
 
+/// Largest payload a run accepts, as a multiple of the truck file's rated
+/// payload `payload.m_p_kg`: the ceiling of the haul-truck makers' 10/10/20
+/// payload policy (no load above 120 % of the rated payload). A heavier
+/// one is a typo (kilograms for tonnes) or a truck the file does not
+/// describe, and it would end in "no static equilibrium" instead of
+/// saying so.
+pub const MAX_PAYLOAD_FACTOR: f64 = 1.2;
+
 impl LoadCase {
+    /// Checks the payload against `truck`'s rated payload: from 0 to
+    /// [`MAX_PAYLOAD_FACTOR`] times it; `source` and `key` name where the
+    /// load was given (`"command line"`, `"--load"`).
+    pub fn check(
+        &self,
+        truck: &crate::input::truck::TruckSpec,
+        source: &str,
+        key: &str,
+    ) -> crate::error::Result<()> {
+        let rated = truck.payload.m_p_kg;
+        let kg = self.payload_kg(rated);
+        let max = MAX_PAYLOAD_FACTOR * rated;
+        if kg.is_finite() && (0.0..=max * (1.0 + 1e-12)).contains(&kg) {
+            return Ok(());
+        }
+        Err(crate::error::Error::invalid(
+            source,
+            key,
+            format!("{} t", kg / 1000.0),
+            format!(
+                "a payload must be from 0 to {} t for {}: {MAX_PAYLOAD_FACTOR} times the truck \
+                 file's rated payload `payload.m_p_kg` = {} t (the 10/10/20 payload policy's \
+                 ceiling)",
+                max / 1000.0,
+                truck.name,
+                rated / 1000.0
+            ),
+        ))
+    }
+
     /// Payload mass (kg) for a truck whose rated payload is `rated_kg`.
     pub fn payload_kg(&self, rated_kg: f64) -> f64 {
         match *self {

@@ -92,6 +92,36 @@ impl Iso8608Class {
             .unwrap_or(Iso8608Class::A))
     }
 
+    /// Lowest level (m^3) labelled class A: half its geometric mean, the
+    /// bound the classes' factor-of-4 series gives it (ISO 8608 leaves
+    /// class A open towards zero; a level far below it is not "very good"
+    /// but smoother than any road the classes describe).
+    pub const CLASS_A_FLOOR_M3: f64 = 0.5 * CLASS_A_GD0_M3;
+
+    /// How a level is named in reports: `class C`, or `below class A` under
+    /// [`Self::CLASS_A_FLOOR_M3`]; `?` for a level that is not finite and
+    /// positive.
+    pub fn level_label(gd0_m3: f64) -> String {
+        match Self::classify(gd0_m3) {
+            Ok(_) if gd0_m3 < Self::CLASS_A_FLOOR_M3 => format!(
+                "below class A, under {:.0}e-6 m^3",
+                Self::CLASS_A_FLOOR_M3 * 1e6
+            ),
+            Ok(c) => format!("class {c}"),
+            Err(_) => "?".into(),
+        }
+    }
+
+    /// `G_d(n0)` (m^3) as reports print it: `256e-6`, keeping three digits
+    /// of a level under 1e-6 m^3 (`1.00e-9`).
+    pub fn level_text(gd0_m3: f64) -> String {
+        if gd0_m3.abs() >= 1e-6 || gd0_m3 == 0.0 {
+            format!("{:.0}e-6", gd0_m3 * 1e6)
+        } else {
+            format!("{gd0_m3:.2e}")
+        }
+    }
+
     /// The class letter.
     pub fn letter(self) -> &'static str {
         ["A", "B", "C", "D", "E", "F", "G", "H"][self as usize]

@@ -113,12 +113,10 @@ impl RoadSource {
     pub fn describe(&self) -> String {
         match self {
             RoadSource::Generated { gd0_m3, seed } => {
-                let class = Iso8608Class::classify(*gd0_m3)
-                    .map(|c| c.letter().to_string())
-                    .unwrap_or_else(|_| "?".into());
                 format!(
-                    "ISO 8608 G_d(n0) = {:.0}e-6 m^3 (class {class}), seed {seed}",
-                    gd0_m3 * 1e6
+                    "ISO 8608 G_d(n0) = {} m^3 ({}), seed {seed}",
+                    Iso8608Class::level_text(*gd0_m3),
+                    Iso8608Class::level_label(*gd0_m3)
                 )
             }
             RoadSource::File(p) => format!("measured profile {}", p.display()),
@@ -157,8 +155,9 @@ pub struct Roughness {
     pub right_gd0_m3: f64,
     /// Geometric mean of both (m^3).
     pub gd0_m3: f64,
-    /// ISO 8608 class of the mean (`?` beyond the classes); meaningful only
-    /// when `iso8608_like`.
+    /// ISO 8608 class of the mean (`below A` under
+    /// [`Iso8608Class::CLASS_A_FLOOR_M3`], `?` beyond the classes);
+    /// meaningful only when `iso8608_like`.
     pub class: String,
     /// Free-fit waviness of the left and right track.
     pub waviness: [f64; 2],
@@ -287,7 +286,11 @@ pub fn analyse(profile: &RoadProfile) -> Result<Roughness> {
         left_gd0_m3: l.gd0_m3,
         right_gd0_m3: r.gd0_m3,
         gd0_m3: gd0,
-        class: class.unwrap_or_else(|_| "?".into()),
+        class: match class {
+            Ok(_) if gd0 < Iso8608Class::CLASS_A_FLOOR_M3 => "below A".into(),
+            Ok(c) => c,
+            Err(_) => "?".into(),
+        },
         waviness,
         fit_scatter,
         crest_factor: crest,

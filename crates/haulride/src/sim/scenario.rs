@@ -31,8 +31,11 @@ pub struct Prepared {
 
 impl Prepared {
     /// Resolves the load case, builds the model and solves the equilibrium.
-    /// With the truck's `[seat]`, the seat rides on the floor.
+    /// With the truck's `[seat]`, the seat rides on the floor. A payload
+    /// beyond [`crate::input::load::MAX_PAYLOAD_FACTOR`] times the rated one
+    /// is refused ([`LoadCase::check`]).
     pub fn new(truck: &TruckSpec, load: LoadCase) -> Result<Prepared> {
+        load.check(truck, "load case", "load")?;
         Ok(Prepared::from_model(Model::new(&Params::new(truck, load)))?
             .with_seat(truck.seat.as_ref()))
     }
