@@ -291,7 +291,7 @@ pub fn run(a: Args) -> Result<()> {
     spec.seeds = seeds;
     spec.duration_s = a.duration_s;
     spec.exposure.daily_exposure_h = exposure_h;
-    spec.validate().map_err(|e| sweep_flag(e))?;
+    spec.validate().map_err(sweep_flag)?;
 
     let runs = (spec.cell_count() * spec.seeds.len()) as f64;
     crate::budget::check(

@@ -97,12 +97,12 @@ impl Estimate {
         match (driving_ok, memory_ok) {
             (true, true) => None,
             (false, _) => Some(format!(
-                "the {}, more than the limit of {MAX_SIMULATED_S:.1e} s (twenty times the paper's \
+                "{}, more than the limit of {MAX_SIMULATED_S:.1e} s (twenty times the paper's \
                  study)",
                 self.line()
             )),
             (true, false) => Some(format!(
-                "the {}, more than the limit of {:.0} MB",
+                "{}, more than the limit of {:.0} MB",
                 self.line(),
                 MAX_MEMORY_BYTES / 1e6
             )),
