@@ -90,4 +90,5 @@ def optimize(
     gens: Optional[int] = None,
     seed: Optional[int] = None,
     stop_after_gen: Optional[int] = None,
+    yes: bool = False,
 ) -> Dict[str, Any]: ...

@@ -241,6 +241,7 @@ def optimize(
     stop_after_gen: Optional[int] = None,
     force: bool = False,
     holdout_seeds: Union[int, Iterable[int], None] = None,
+    yes: bool = False,
 ) -> OptimizeResult:
     """The paper's NSGA-II (the Rust one, generation by generation) with
     every generation's evaluations sent to the cluster.
@@ -292,6 +293,10 @@ def optimize(
         Stop (as if interrupted) after this generation, 1 or more.
     force : bool
         Replace whatever ``out`` holds.
+    yes : bool
+        Start a new run whose estimate (printed on standard error: truck
+        runs, seconds of driving, drive-table memory) passes the documented
+        limits (docs/reliability.md, "Budgets"); by default it is refused.
 
     Returns
     -------
@@ -306,7 +311,8 @@ def optimize(
     InputError
         A bad option (naming it and the allowed values), an ``out`` folder
         holding another run, an option beside ``resume`` that contradicts
-        the checkpoint (naming both values), an unreadable checkpoint.
+        the checkpoint (naming both values), an unreadable checkpoint, an
+        estimate past the limits without ``yes=True`` (naming the argument).
     KeyboardInterrupt
         Ctrl-C: the run stops after the current generation with its files
         written; resume it later.
@@ -344,6 +350,7 @@ def optimize(
         gens=_args.optional_integer(gens, "gens", 1),
         seed=_args.optional_integer(seed, "seed", 0, _args.SEED_MAX),
         stop_after_gen=_args.optional_integer(stop_after_gen, "stop_after_gen", 1),
+        yes=_args.boolean(yes, "yes"),
     )
     return OptimizeResult(**r)
 

@@ -63,16 +63,21 @@ def test_a_missing_truck_file_is_input_error_naming_the_path(tmp_path):
 
 
 def test_a_failed_computation_is_simulation_error():
-    # A payload far beyond what the struts carry: the input is valid, the
-    # truck has no static equilibrium.
+    # A front gas pressure the truck file allows but whose struts cannot
+    # settle: the input is valid, the truck has no static equilibrium.
     try:
-        haulride.simulate(load=900, duration_s=1)
+        haulride.simulate(design={"P_g0f_kpa": 9000}, duration_s=1)
     except SimulationError as e:
         assert "equilibrium" in str(e)
-    except InputError as e:  # a payload the library refuses as input
-        pytest.fail(f"a valid payload was refused as input: {e}")
+    except InputError as e:  # a design the library refuses as input
+        pytest.fail(f"a valid design was refused as input: {e}")
     else:
-        pytest.fail("900 t on a CAT 775 found an equilibrium")
+        pytest.fail("9000 kPa front struts found an equilibrium")
+
+
+def test_a_payload_beyond_the_truck_is_input_error_naming_the_limit():
+    with pytest.raises(InputError, match=r"900 t.*from 0 to 76\.8 t.*payload\.m_p_kg"):
+        haulride.simulate(load=900, duration_s=1)
 
 
 
@@ -194,3 +199,18 @@ def test_every_public_function_has_a_numpydoc_docstring():
     for f in public:
         doc = f.__doc__ or ""
         assert "Parameters\n    ----------" in doc and "Returns\n    -------" in doc, f.__qualname__
+
+
+def test_optimize_refuses_a_budget_past_the_limits_before_any_work(tmp_path):
+    from haulride import distributed as hd
+
+    out = tmp_path / "run"
+    # 10 000 held-out roads: 160 GB of drive tables held together.
+    with pytest.raises(InputError, match=r"holdout_seeds: the held-out validation: .*160000 MB.*yes=True"):
+        hd.optimize(None, holdout_seeds=list(range(1001, 11001)), out=str(out))
+    # 4000 x 200 designs of two 50 s runs: 8e7 s of driving.
+    with pytest.raises(InputError, match=r"pop x gens x road_seeds: .*8\.000e7 s.*2\.5e7 s.*yes=True"):
+        hd.optimize(None, pop=4000, gens=200, out=str(out))
+    assert not out.exists(), "refused before the folder is claimed"
+    with pytest.raises(InputError, match="yes"):
+        hd.optimize(None, pop=4, gens=2, out=str(out), yes="no")

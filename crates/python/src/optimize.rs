@@ -298,9 +298,42 @@ fn claim(dir: &Path, claim: Claim) -> PyResult<OutputLock> {
     })
 }
 
+/// The estimate of a new run ([`haulride::budget`]): the optimisation's
+/// runs on the training roads (the paper's two 50 s runs on each) and the
+/// held-out validation's; printed on standard error, refused past the
+/// library's limits unless `yes`, naming the argument that sets it.
+fn check_budget(given: &Given, yes: bool) -> PyResult<()> {
+    use haulride::budget;
+    let roads = given.road_seeds.as_ref().map_or(1, Vec::len);
+    let held = given
+        .holdout_seeds
+        .as_ref()
+        .map_or(haulride::tuning::DEFAULT_HOLDOUT_COUNT, Vec::len);
+    let optimisation = budget::optimisation(
+        given.pop.unwrap_or(POPULATION),
+        given.gens.unwrap_or(GENERATIONS),
+        2 * roads,
+    );
+    let holdout = budget::holdout(held);
+    for (estimate, argument) in [
+        (&optimisation, "pop x gens x road_seeds"),
+        (&holdout, "holdout_seeds"),
+    ] {
+        if let Some(beyond) = estimate.beyond_limits().filter(|_| !yes) {
+            return Err(input_err(format!(
+                "{argument}: {beyond}; pass yes=True to run it anyway"
+            )));
+        }
+    }
+    let all = optimisation.and(&holdout);
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "estimate of {}", all.line());
+    Ok(())
+}
+
 /// See `haulride.distributed.optimize`.
 #[pyfunction]
-#[pyo3(signature = (evaluate, *, out=None, resume=None, force=false, road_seeds=None, holdout_seeds=None, aggregate=None, cvar_alpha=None, stroke_margin_mm=None, cabin_objective=None, truck=None, pop=None, gens=None, seed=None, stop_after_gen=None))]
+#[pyo3(signature = (evaluate, *, out=None, resume=None, force=false, road_seeds=None, holdout_seeds=None, aggregate=None, cvar_alpha=None, stroke_margin_mm=None, cabin_objective=None, truck=None, pop=None, gens=None, seed=None, stop_after_gen=None, yes=false))]
 #[allow(clippy::too_many_arguments)]
 pub fn optimize<'py>(
     py: Python<'py>,
@@ -319,6 +352,7 @@ pub fn optimize<'py>(
     gens: Option<usize>,
     seed: Option<u64>,
     stop_after_gen: Option<usize>,
+    yes: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
     let given = Given {
         road_seeds,
@@ -385,6 +419,7 @@ pub fn optimize<'py>(
                     .map_err(py_err)?,
             };
             cabin(&run.cabin)?;
+            check_budget(&given, yes)?;
             let settings = CampaignSettings::new(
                 given.pop.unwrap_or(POPULATION),
                 given.gens.unwrap_or(GENERATIONS),
