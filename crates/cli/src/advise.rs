@@ -89,7 +89,7 @@ fn designs(a: &Args, truck: &TruckSpec) -> Result<Vec<SweepDesign>> {
     };
     let mut out = vec![design("R", truck.clone())];
     if a.keypoints.is_some() {
-        let (name, x) = design_o(&a.keypoints)?;
+        let (name, x) = design_o(&a.keypoints, &truck)?;
         out.push(design(&name, x.apply(truck, "design O")?));
     }
     if let Some(p) = &a.truck.design {
@@ -169,12 +169,8 @@ pub fn run(a: Args) -> Result<()> {
 
     let runs = spec.estimated_runs() as f64;
     let quiet = a.quiet || a.json;
-    crate::budget::Estimate {
-        what: "advise",
-        runs,
-        simulated_s: runs * spec.duration_s,
-    }
-    .check(
+    crate::budget::check(
+        &crate::budget::Estimate::runs("advise", runs, spec.duration_s),
         "--seeds",
         &format!(
             "{} with {} searches' jobs of {} s runs",

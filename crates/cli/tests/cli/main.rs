@@ -8,6 +8,7 @@ mod commands;
 mod common;
 mod control;
 mod exposure;
+mod interrupts;
 mod misuse;
 mod optimize;
 mod readme_maps;
