@@ -111,7 +111,8 @@ fn run_many(truck: &haulride::input::truck::TruckSpec, a: &Args, set: ScenarioSe
     let ev = Evaluator::new(
         truck,
         &ScenarioSpec::new(set, Aggregate::Mean, Some(0.0), false),
-    )?;
+    )?
+    .streamed();
     let o = ev
         .evaluate_with(&[Design::of_truck(truck)], EvalMode::fastest(false))
         .remove(0);

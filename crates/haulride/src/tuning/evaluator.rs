@@ -49,12 +49,22 @@ impl EvalMode {
 
 /// A [`ScenarioSpec`] made ready for many designs: one [`RoadScenario`]
 /// (and road) per scenario.
+///
+/// The road inputs of every step of a scenario's runs (a drive table per
+/// run, docs/performance.md "Memory") are by default built on the
+/// scenario's first evaluation and kept for the next ones, as an
+/// optimisation evaluates every generation on the same scenarios. An
+/// evaluator made [`Evaluator::streamed`] builds them as it reaches a
+/// scenario and drops them after it, so that an evaluation visiting many
+/// scenarios once (a held-out validation) holds the inputs of at most one
+/// scenario per thread, whatever the number of scenarios.
 #[derive(Clone, Debug)]
 pub struct Evaluator {
     spec: ScenarioSpec,
     space: DesignSpace,
     roads: Vec<RoadScenario>,
     labels: Vec<ScenarioLabel>,
+    keep_inputs: bool,
 }
 
 impl Evaluator {
@@ -72,7 +82,19 @@ impl Evaluator {
             space: DesignSpace::of_truck(truck),
             roads,
             labels: spec.set.labels(),
+            keep_inputs: true,
         })
+    }
+
+    /// This evaluator with each scenario's road inputs built when an
+    /// evaluation reaches the scenario and dropped after it (without
+    /// racing, the scenarios then run in rounds of one per thread of the
+    /// rayon pool). The values are bitwise those of the evaluator that
+    /// keeps them; only memory and the cost of building the inputs again
+    /// on a later evaluation differ.
+    pub fn streamed(mut self) -> Evaluator {
+        self.keep_inputs = false;
+        self
     }
 
     /// The paper's single-road evaluation of `scenario` (the set of its one
@@ -175,19 +197,29 @@ impl Evaluator {
         let k = self.roads.len();
         let mut values: Vec<Vec<Option<ScenarioValue>>> = vec![vec![None; k]; n];
         if !mode.racing {
-            let per_scenario: Vec<Vec<ScenarioValue>> = self
-                .roads
-                .par_iter()
-                .map(|road| {
-                    if stoppable && crate::stop::requested() {
-                        // A stop was asked for: the scenario is not run
-                        // and the caller (which checks the request) drops
-                        // these values.
-                        return designs.iter().map(|_| ScenarioValue::not_run()).collect();
-                    }
-                    self.with_margin(road, road.evaluate(mode.kernel, designs))
-                })
-                .collect();
+            // Kept inputs: every scenario at once. Streamed: one scenario
+            // per thread at a time, so that only their inputs are held.
+            let round = if self.keep_inputs {
+                k.max(1)
+            } else {
+                rayon::current_num_threads().max(1)
+            };
+            let mut per_scenario: Vec<Vec<ScenarioValue>> = Vec::with_capacity(k);
+            for roads in self.roads.chunks(round) {
+                let outs: Vec<Vec<ScenarioValue>> = roads
+                    .par_iter()
+                    .map(|road| {
+                        if stoppable && crate::stop::requested() {
+                            // A stop was asked for: the scenario is not run
+                            // and the caller (which checks the request)
+                            // drops these values.
+                            return designs.iter().map(|_| ScenarioValue::not_run()).collect();
+                        }
+                        self.with_margin(road, self.road_values(road, mode.kernel, designs))
+                    })
+                    .collect();
+                per_scenario.extend(outs);
+            }
             for (j, outs) in per_scenario.into_iter().enumerate() {
                 for (d, v) in outs.into_iter().enumerate() {
                     values[d][j] = Some(v);
@@ -200,7 +232,7 @@ impl Evaluator {
                     break;
                 }
                 let xs: Vec<Design> = alive.iter().map(|&d| designs[d]).collect();
-                let outs = self.with_margin(road, road.evaluate(mode.kernel, &xs));
+                let outs = self.with_margin(road, self.road_values(road, mode.kernel, &xs));
                 let mut next = Vec::with_capacity(alive.len());
                 for (&d, v) in alive.iter().zip(outs) {
                     let stays = v.violation_m <= 0.0;
@@ -217,6 +249,21 @@ impl Evaluator {
             .zip(values)
             .map(|(x, vals)| self.combine(*x, vals))
             .collect()
+    }
+
+    /// One scenario's values (no margin), its road inputs kept or built
+    /// for the call.
+    fn road_values(
+        &self,
+        road: &RoadScenario,
+        kernel: Kernel,
+        designs: &[Design],
+    ) -> Vec<ScenarioValue> {
+        if self.keep_inputs {
+            road.evaluate(kernel, designs)
+        } else {
+            road.evaluate_once(kernel, designs)
+        }
     }
 
     /// One scenario's values with the spec's margin applied.

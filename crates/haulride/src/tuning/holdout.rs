@@ -4,8 +4,9 @@
 //! which every strut stays in the stroke band and the worst excursion.
 
 use super::evaluator::Evaluator;
-use super::outcome::DesignOutcome;
+use super::outcome::{DesignOutcome, ScenarioValue};
 use super::problem::OBJECTIVE_NAMES;
+use super::scenario_set::ScenarioLabel;
 use super::spec::ScenarioSpec;
 use crate::error::Result;
 use crate::input::design::Design;
@@ -128,12 +129,26 @@ impl RoadSummary {
 
     /// Summarises an outcome evaluated without racing on `ev`'s scenarios.
     pub fn of(ev: &Evaluator, o: &DesignOutcome) -> RoadSummary {
-        let band = ev.stroke_band_mm();
+        RoadSummary::of_values(
+            &ev.spec().set.seeds,
+            ev.labels(),
+            ev.stroke_band_mm(),
+            &o.scenarios,
+        )
+    }
+
+    /// Summarises the values of one design on the scenarios `labels` of
+    /// the roads `seeds` (`None`: not run), stroke band `band_mm`.
+    fn of_values(
+        seeds: &SeedList,
+        labels: &[ScenarioLabel],
+        band: [f64; 2],
+        scenarios: &[Option<ScenarioValue>],
+    ) -> RoadSummary {
         let fin = |v: f64| v.is_finite().then_some(v);
-        let rows: Vec<RoadRow> = ev
-            .labels()
+        let rows: Vec<RoadRow> = labels
             .iter()
-            .zip(&o.scenarios)
+            .zip(scenarios)
             .filter_map(|(l, s)| {
                 let s = s.as_ref()?;
                 let failed = s.failure.is_some();
@@ -157,7 +172,7 @@ impl RoadSummary {
         };
         let in_band = rows.iter().filter(|r| r.in_band).count();
         RoadSummary {
-            seeds: ev.spec().set.seeds.clone(),
+            seeds: seeds.clone(),
             scenarios: rows.len(),
             cabin_accel_rms_mps2: stats(0),
             chassis_roll_rms_deg: stats(1),
@@ -175,15 +190,41 @@ impl RoadSummary {
 }
 
 /// Runs `designs` on every scenario of `spec` (without racing) and
-/// summarises each.
+/// summarises each. The scenarios' road inputs are streamed
+/// ([`Evaluator::streamed`]): the memory does not grow with the number of
+/// roads.
 pub fn road_summaries(
     truck: &TruckSpec,
     spec: &ScenarioSpec,
     designs: &[Design],
 ) -> Result<Vec<RoadSummary>> {
-    let ev = Evaluator::new(truck, spec)?;
-    let outcomes = ev.evaluate_stoppable(designs, "the held-out validation")?;
-    Ok(outcomes.iter().map(|o| RoadSummary::of(&ev, o)).collect())
+    spec.validate("scenario set")?;
+    // The roads a few at a time (one per thread), each batch's roads and
+    // road inputs dropped before the next: seeds are the outermost nesting
+    // of the set's order, so the batches' scenarios follow one another in
+    // that order.
+    let seeds = spec.set.seeds.to_vec();
+    let per_batch = rayon::current_num_threads().max(1);
+    let mut values: Vec<Vec<Option<ScenarioValue>>> = vec![vec![]; designs.len()];
+    let mut band = [f64::NAN; 2];
+    for batch in seeds.chunks(per_batch) {
+        let batch = SeedList::new(batch.to_vec(), "held-out roads", "seeds")?;
+        let part = ScenarioSpec {
+            set: spec.set.with_seeds(batch),
+            ..spec.clone()
+        };
+        let ev = Evaluator::new(truck, &part)?.streamed();
+        band = ev.stroke_band_mm();
+        let outcomes = ev.evaluate_stoppable(designs, "the held-out validation")?;
+        for (v, o) in values.iter_mut().zip(outcomes) {
+            v.extend(o.scenarios);
+        }
+    }
+    let labels = spec.set.labels();
+    Ok(values
+        .iter()
+        .map(|v| RoadSummary::of_values(&spec.set.seeds, &labels, band, v))
+        .collect())
 }
 
 /// A key point on its training scenarios and on the held-out roads.

@@ -135,6 +135,37 @@ impl RoadScenario {
             return vec![];
         }
         let tables = self.inputs.get_or_init(|| Arc::new(self.case_inputs()));
+        self.evaluate_on(kernel, designs, tables)
+    }
+
+    /// [`RoadScenario::evaluate`] for a scenario met once: the road inputs
+    /// of every step are built for this call and dropped at its end (unless
+    /// an earlier [`RoadScenario::evaluate`] keeps them, which are then
+    /// used), so a set of many such scenarios holds only the inputs of the
+    /// scenarios being run. The values are bitwise those of
+    /// [`RoadScenario::evaluate`]: the inputs are the same.
+    ///
+    /// # Panics
+    ///
+    /// As [`RoadScenario::evaluate`].
+    pub fn evaluate_once(&self, kernel: Kernel, designs: &[Design]) -> Vec<ScenarioValue> {
+        if designs.is_empty() {
+            return vec![];
+        }
+        match self.inputs.get() {
+            Some(kept) => self.evaluate_on(kernel, designs, kept),
+            None => self.evaluate_on(kernel, designs, &self.case_inputs()),
+        }
+    }
+
+    /// The groups of `designs` through every case on `tables`, over the
+    /// rayon pool, in the order of `designs`.
+    fn evaluate_on(
+        &self,
+        kernel: Kernel,
+        designs: &[Design],
+        tables: &[Result<CaseInputs>],
+    ) -> Vec<ScenarioValue> {
         let groups: Vec<Vec<ScenarioValue>> = designs
             .par_chunks(kernel.lanes())
             .map(|group| self.evaluate_group(kernel, group, tables))
