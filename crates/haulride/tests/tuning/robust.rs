@@ -1,6 +1,7 @@
 //! Multi-scenario (robust) evaluation: aggregation, the constraint on every
 //! scenario, racing, held-out seeds, thread-count independence, scenario
-//! files, and the report's held-out section against keypoints.json.
+//! files, the report's held-out section against keypoints.json, and road
+//! inputs streamed against kept.
 
 use haulride::input::design::Design;
 use haulride::input::manoeuvre::Manoeuvres;
@@ -9,8 +10,8 @@ use haulride::input::truck::TruckSpec;
 use haulride::lanes::Kernel;
 use haulride::paper::{run_study, Silent, StudySettings};
 use haulride::tuning::{
-    check_disjoint, default_holdout_seeds, point_roads, Aggregate, EvalMode, Evaluator,
-    ScenarioSet, ScenarioSpec, TuningProblem, TuningScenario, TuningStudy,
+    check_disjoint, default_holdout_seeds, point_roads, road_summaries, Aggregate, EvalMode,
+    Evaluator, RoadSummary, ScenarioSet, ScenarioSpec, TuningProblem, TuningScenario, TuningStudy,
 };
 use haulride_optim::Problem;
 
@@ -336,4 +337,65 @@ fn the_reports_held_out_section_equals_keypoints_json() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn streamed_road_inputs_give_the_kept_inputs_values() {
+    let truck = TruckSpec::cat775();
+    let set = short_set(seeds(&[4, 5, 6, 7, 8]), 5.0);
+    let xs: Vec<Design> = (0..10)
+        .map(|i| {
+            let t = i as f64 / 9.0;
+            Design::new([
+                1200.0 + 2200.0 * t,
+                3300.0 - 2000.0 * t,
+                3.5 + 2.5 * t,
+                6.0 - 3.0 * t,
+                14.5 + 3.5 * t,
+                18.0 - 3.5 * t,
+                3.0 + 5.0 * t,
+                8.0 - 4.5 * t,
+            ])
+        })
+        .chain([SINGLE_ROAD_O])
+        .collect();
+    let pool = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+    };
+    // Every design on every road, the road inputs kept by the evaluator
+    // (compared as text: NaN strokes of failed designs, bits of every f64).
+    let held = spec(set.clone(), 0.0, false);
+    let kept = Evaluator::new(&truck, &held).unwrap();
+    let eager: Vec<RoadSummary> = kept
+        .evaluate_with(&xs, EvalMode::fastest(false))
+        .iter()
+        .map(|o| RoadSummary::of(&kept, o))
+        .collect();
+    // The held-out validation builds them road by road, in batches of one
+    // road per thread.
+    for threads in [1, 2, 3] {
+        let streamed = pool(threads).install(|| road_summaries(&truck, &held, &xs).unwrap());
+        assert_eq!(
+            format!("{eager:?}"),
+            format!("{streamed:?}"),
+            "{threads} threads"
+        );
+    }
+    // A streamed evaluator gives the kept one's outcomes, racing or not.
+    for racing in [false, true] {
+        let sp = spec(set.clone(), 1.0, racing);
+        let kept = Evaluator::new(&truck, &sp).unwrap().evaluate(&xs);
+        for threads in [1, 2] {
+            let ev = Evaluator::new(&truck, &sp).unwrap().streamed();
+            let streamed = pool(threads).install(|| ev.evaluate(&xs));
+            assert_eq!(
+                format!("{kept:?}"),
+                format!("{streamed:?}"),
+                "racing {racing}"
+            );
+        }
+    }
 }
