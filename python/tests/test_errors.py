@@ -205,9 +205,6 @@ def test_optimize_refuses_a_budget_past_the_limits_before_any_work(tmp_path):
     from haulride import distributed as hd
 
     out = tmp_path / "run"
-    # 10 000 held-out roads: 160 GB of drive tables held together.
-    with pytest.raises(InputError, match=r"holdout_seeds: the held-out validation: .*160000 MB.*yes=True"):
-        hd.optimize(None, holdout_seeds=list(range(1001, 11001)), out=str(out))
     # 4000 x 200 designs of two 50 s runs: 8e7 s of driving.
     with pytest.raises(InputError, match=r"pop x gens x road_seeds: .*8\.000e7 s.*2\.5e7 s.*yes=True"):
         hd.optimize(None, pop=4000, gens=200, out=str(out))

@@ -89,7 +89,7 @@ fn designs(a: &Args, truck: &TruckSpec) -> Result<Vec<SweepDesign>> {
     };
     let mut out = vec![design("R", truck.clone())];
     if a.keypoints.is_some() {
-        let (name, x) = design_o(&a.keypoints, &truck)?;
+        let (name, x) = design_o(&a.keypoints, truck)?;
         out.push(design(&name, x.apply(truck, "design O")?));
     }
     if let Some(p) = &a.truck.design {

@@ -202,14 +202,19 @@ impl HoldoutArgs {
     }
 
     /// Checks the held-out validation's size before any work: each of the
-    /// five key points runs the paper's two 50 s load cases on every road,
-    /// whose drive tables are held together ([`haulride::budget::holdout`]).
+    /// five key points and the re-run front designs runs the paper's two
+    /// 50 s load cases on every road ([`haulride::budget::holdout`]).
     pub fn check_budget(&self, yes: bool, quiet: bool) -> crate::error::Result<()> {
         let Some(seeds) = self.seeds()? else {
             return Ok(());
         };
         crate::budget::check(
-            &haulride::budget::holdout(seeds.to_vec().len()),
+            &haulride::budget::holdout(
+                seeds.to_vec().len(),
+                self.holdout_front
+                    .unwrap_or(haulride::tuning::DEFAULT_HOLDOUT_FRONT),
+                rayon::current_num_threads(),
+            ),
             "--holdout-seeds",
             self.holdout_seeds.as_deref().unwrap_or(""),
             yes,

@@ -118,12 +118,14 @@ pub fn optimisation(pop: usize, gens: usize, training_runs: usize) -> Estimate {
     Estimate::runs("the optimisation", runs, PAPER_RUN_S).holding(training_runs as f64)
 }
 
-/// The held-out validation on `roads` roads: each key point runs the
-/// paper's two load cases on every road; the held-out roads' drive tables
-/// are held together.
-pub fn holdout(roads: usize) -> Estimate {
-    let runs = HOLDOUT_KEY_POINTS * 2.0 * roads as f64;
-    Estimate::runs("the held-out validation", runs, PAPER_RUN_S).holding(2.0 * roads as f64)
+/// The held-out validation on `roads` roads of the five key points and
+/// `front` re-run front designs: each runs the paper's two load cases on
+/// every road; the roads are run a batch of `threads` at a time, so only
+/// that batch's drive tables are held together.
+pub fn holdout(roads: usize, front: usize, threads: usize) -> Estimate {
+    let runs = (HOLDOUT_KEY_POINTS + front as f64) * 2.0 * roads as f64;
+    let held = roads.min(threads.max(1));
+    Estimate::runs("the held-out validation", runs, PAPER_RUN_S).holding(2.0 * held as f64)
 }
 
 #[cfg(test)]
@@ -132,15 +134,22 @@ mod tests {
 
     #[test]
     fn the_paper_study_is_within_the_limits_and_twenty_one_times_it_is_not() {
-        let paper = optimisation(400, 30, 2).and(&holdout(20));
-        assert_eq!(paper.runs, 400.0 * 30.0 * 2.0 + 200.0);
+        let paper = optimisation(400, 30, 2).and(&holdout(20, 20, 2));
+        assert_eq!(paper.runs, 400.0 * 30.0 * 2.0 + 25.0 * 2.0 * 20.0);
         assert!(paper.beyond_limits().is_none(), "{}", paper.line());
         let big = optimisation(400, 30 * 21, 2);
         assert!(big.beyond_limits().unwrap().contains("2.5e7 s"));
-        // 10 000 held-out roads: within the driving limit, not the memory one.
-        let h = holdout(10_000);
-        assert_eq!(h.simulated_s, 5e6);
-        assert_eq!(h.memory_bytes, 2e4 * DRIVE_TABLE_BYTES);
-        assert!(h.beyond_limits().unwrap().contains("MB"), "{}", h.line());
+        // 10 000 held-out roads streamed two at a time: within both
+        // limits; with a thousand front designs, beyond the driving one.
+        let h = holdout(10_000, 20, 2);
+        assert_eq!(h.simulated_s, 25.0 * 2.0 * 1e4 * 50.0);
+        assert_eq!(h.memory_bytes, 4.0 * DRIVE_TABLE_BYTES);
+        assert!(h.beyond_limits().is_none(), "{}", h.line());
+        let big = holdout(10_000, 1000, 2);
+        assert!(
+            big.beyond_limits().unwrap().contains("2.5e7 s"),
+            "{}",
+            big.line()
+        );
     }
 }

@@ -314,7 +314,11 @@ fn check_budget(given: &Given, yes: bool) -> PyResult<()> {
         given.gens.unwrap_or(GENERATIONS),
         2 * roads,
     );
-    let holdout = budget::holdout(held);
+    let holdout = budget::holdout(
+        held,
+        haulride::tuning::DEFAULT_HOLDOUT_FRONT,
+        rayon::current_num_threads(),
+    );
     for (estimate, argument) in [
         (&optimisation, "pop x gens x road_seeds"),
         (&holdout, "holdout_seeds"),

@@ -554,21 +554,21 @@ fn long_commands_print_their_estimate_and_refuse_past_the_limit_unless_yes() {
         err.contains("about 6400 truck runs") && err.contains("6.400e7 s") && err.contains("--yes"),
         "{err}"
     );
-    // 10 000 held-out roads: within the driving limit, but their drive
-    // tables (8 MB per road and load, held together) are not.
+    // 10 000 held-out roads with a thousand front designs re-run on them:
+    // past the driving limit (the roads are streamed, so not their memory).
     let (code, _, err) = haulride(&[
         "optimize",
         "--holdout-seeds",
         "10000",
+        "--holdout-front",
+        "1000",
         "--out",
         dir.join("opt").to_str().unwrap(),
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(
         err.contains("`--holdout-seeds` = 10000")
-            && err.contains("about 100000 truck runs")
-            && err.contains("160000 MB of drive tables")
-            && err.contains("limit of 4000 MB")
+            && err.contains("about 20100000 truck runs")
             && err.contains("--yes"),
         "{err}"
     );

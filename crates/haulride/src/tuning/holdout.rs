@@ -132,11 +132,10 @@ pub struct ControlSummary {
 }
 
 impl ControlSummary {
-    /// The summary of an outcome's controlled scenario values; `None` when
+    /// The summary of a design's controlled scenario values; `None` when
     /// no scenario carries them (a passive design).
-    pub fn of(o: &DesignOutcome) -> Option<ControlSummary> {
-        let values: Vec<_> = o
-            .scenarios
+    pub fn of(scenarios: &[Option<ScenarioValue>]) -> Option<ControlSummary> {
+        let values: Vec<_> = scenarios
             .iter()
             .flatten()
             .filter(|s| s.failure.is_none())
@@ -223,7 +222,7 @@ impl RoadSummary {
                 .filter_map(|r| r.worst_excursion_mm)
                 .fold(f64::NEG_INFINITY, f64::max),
             per_scenario: rows,
-            control: ControlSummary::of(o),
+            control: ControlSummary::of(scenarios),
         }
     }
 }
