@@ -169,6 +169,44 @@ impl StudyObserver for Bar {
 
 /// The options given beside `study --resume` must agree with the
 /// checkpoint of `DIR/optimize`.
+/// Refuses a `--resume` whose options contradict the settings the study
+/// was started with (a study stopped before its first checkpoint).
+fn check_start_options(a: &Args, start: &haulride::paper::pipeline::StudyStart) -> Result<()> {
+    use crate::resume::{same, same_truck};
+    let file = a.out.join(haulride::paper::data::files::START);
+    let dir = file.parent().unwrap_or(&a.out).to_path_buf();
+    if a.quick && !start.quick {
+        same(
+            &dir,
+            "--quick",
+            Some("the quick budget".to_string()),
+            format!("population {} x {} generations", start.pop, start.gens),
+        )?;
+    }
+    let b = &a.budget;
+    same(&dir, "--pop", b.pop, start.pop)?;
+    same(&dir, "--gens", b.gens, start.gens)?;
+    same(&dir, "--seed", b.seed, start.seed)?;
+    same(&dir, "--algorithm", b.algorithm.as_deref(), start.algorithm.as_str())?;
+    same_truck(&dir, &a.truck, Some(&start.truck_toml))?;
+    same(&dir, "--road-seed", a.road_seed, start.road_seed)?;
+    same(
+        &dir,
+        "--cabin-objective",
+        a.cabin_objective.map(|c| CabinObjective::from(c).name()),
+        start.cabin_objective.name(),
+    )?;
+    if a.robust && start.robust.is_none() {
+        same(
+            &dir,
+            "--robust",
+            Some("the robust study".to_string()),
+            "the single road, not robust".to_string(),
+        )?;
+    }
+    Ok(())
+}
+
 fn check_resume_options(a: &Args, cp: &Checkpoint) -> Result<()> {
     use crate::resume::{same, same_truck};
     let dir = a.out.join("optimize");
@@ -262,16 +300,35 @@ pub fn run(a: Args) -> Result<()> {
     settings.resume = a.resume;
     let mut done_gens = 0;
     let checkpoint_file = a.out.join("optimize").join("checkpoint.json");
-    if a.resume {
+    let start = if a.resume && !checkpoint_file.exists() {
+        haulride::paper::pipeline::StudyStart::read(&a.out)?
+    } else {
+        None
+    };
+    if let Some(start) = &start {
+        // Stopped before its first checkpoint: the study starts again from
+        // the settings it was started with.
+        check_start_options(&a, start)?;
+        settings.pop = start.pop;
+        settings.gens = start.gens;
+        if !a.quiet {
+            errln!(
+                "the study in {} stopped before its first checkpoint: starting it again with \
+                 the settings it was started with ({})",
+                a.out.display(),
+                a.out
+                    .join(haulride::paper::data::files::START)
+                    .display()
+            );
+        }
+    } else if a.resume {
         if !checkpoint_file.exists() {
             return Err(crate::error::CliError::usage(
                 "--resume",
                 a.out.display(),
                 format!(
-                    "{} does not exist: the study stopped before its first generation was \
-                     checkpointed (in the validation or the initial population), so there is \
-                     nothing to continue; start it again with `haulride study --force --out {}` \
-                     and the options it was started with",
+                    "{} does not exist and the folder holds no study's start: there is \
+                     nothing to continue; start a study with `haulride study --out {}`",
                     checkpoint_file.display(),
                     a.out.display()
                 ),
@@ -341,8 +398,8 @@ pub fn run(a: Args) -> Result<()> {
             return Err(crate::error::CliError::hinted(
                 e,
                 format!(
-                    "no generation was checkpointed yet, so there is nothing to resume; start \
-                     the study again with `haulride study --force --out {}` and the same options",
+                    "no generation was checkpointed yet; `haulride study --resume --out {}` \
+                     starts the study again with the settings it was started with",
                     a.out.display()
                 ),
             ));

@@ -211,8 +211,8 @@ fn sigint_and_sigkill_in_three_stages_resume_to_the_uninterrupted_files() {
     let d = dir.to_str().unwrap();
     let checkpoint = dir.join("optimize/checkpoint.json");
 
-    // SIGKILL in the validation: no checkpoint, so --resume says to start
-    // again.
+    // SIGKILL in the validation: no checkpoint yet, so --resume starts the
+    // study again from the settings it was started with (--quick).
     let run = Running::start(&["study", "--quick", "--out", d]);
     run.wait_for(VALIDATION);
     run.signal(libc::SIGKILL);
@@ -222,30 +222,25 @@ fn sigint_and_sigkill_in_three_stages_resume_to_the_uninterrupted_files() {
         !checkpoint.exists(),
         "killed before the first checkpoint: {log}"
     );
-    let (code, _, err) = haulride(&["study", "--resume", "--out", d]);
-    assert_eq!(code, 2, "{err}");
-    assert!(
-        err.contains("checkpoint.json does not exist")
-            && err.contains("nothing to continue")
-            && err.contains("--force"),
-        "{err}"
-    );
+    assert!(dir.join("optimize/start.json").exists(), "{log}");
 
-    // SIGINT in the validation: exit 130 at its end, saying that there is
-    // nothing to resume yet.
-    let run = Running::start(&["study", "--quick", "--force", "--out", d]);
+    // SIGINT in the validation of that resumed start: exit 130 at its end,
+    // saying that --resume starts it again.
+    let run = Running::start(&["study", "--resume", "--out", d]);
     run.wait_for(VALIDATION);
     run.signal(libc::SIGINT);
     let (status, log) = run.finish();
     assert_eq!(status.code(), Some(130), "{log}");
     assert!(
-        log.contains("interrupted during validation") && log.contains("study again with"),
+        log.contains("stopped before its first checkpoint")
+            && log.contains("interrupted during validation")
+            && log.contains("--resume"),
         "{log}"
     );
     assert!(!checkpoint.exists(), "{log}");
 
     // SIGINT in the first generation: it ends with a checkpoint.
-    let run = Running::start(&["study", "--quick", "--force", "--out", d]);
+    let run = Running::start(&["study", "--resume", "--out", d]);
     run.wait_for("study stage: optimisation");
     run.signal(libc::SIGINT);
     let (status, log) = run.finish();
@@ -306,18 +301,26 @@ fn a_study_stopped_in_every_stage_resumes_to_the_uninterrupted_files() {
     reference();
     let dir = fresh_dir("int-stop-at");
     let d = dir.to_str().unwrap();
-    // In the validation, before any checkpoint: nothing to resume.
+    // In the validation, before any checkpoint: --resume starts again.
     let (code, _, err) = haulride(&["study", "--quick", "--out", d, "--stop-at", "validation"]);
     assert_eq!(code, 130, "{err}");
     assert!(
-        err.contains("interrupted during validation") && err.contains("--force"),
+        err.contains("interrupted during validation") && err.contains("--resume"),
         "{err}"
     );
-    let (code, _, err) = haulride(&["study", "--resume", "--out", d]);
+    // A --resume contradicting the settings it started with is refused.
+    let (code, _, err) = haulride(&["study", "--resume", "--out", d, "--seed", "7"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--seed") && err.contains('7') && err.contains('1'), "{err}");
+    // A folder with no study in it has nothing to continue.
+    let empty = fresh_dir("int-empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let (code, _, err) = haulride(&["study", "--resume", "--out", empty.to_str().unwrap()]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("nothing to continue"), "{err}");
+    let _ = std::fs::remove_dir_all(empty);
     let stops = [
-        ("optimisation", "--quick", "stopped during the optimisation"),
+        ("optimisation", "--resume", "stopped during the optimisation"),
         (
             "holdout",
             "--resume",

@@ -45,6 +45,10 @@ pub mod files {
     pub const ADVISE_JSON: &str = "advise.json";
     /// The optimiser's directory (the outputs of `haulride optimize`).
     pub const OPTIMIZE_DIR: &str = "optimize";
+    /// The settings a study started with, written before its first stage
+    /// ([`crate::paper::pipeline::StudyStart`]): what `--resume` continues
+    /// from when the study stopped before its first checkpoint.
+    pub const START: &str = "optimize/start.json";
     /// The figures' directory.
     pub const FIGURES_DIR: &str = "figures";
     /// The report.

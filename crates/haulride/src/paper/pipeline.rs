@@ -73,6 +73,92 @@ pub struct StudySettings {
     pub cabin_objective: CabinObjective,
 }
 
+/// The settings a study started with, as `optimize/start.json` keeps them
+/// from before its first stage: a study stopped before its optimisation's
+/// first checkpoint (in the validation or the initial population) resumes
+/// by starting again from these, to the same files.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct StudyStart {
+    /// The truck file's text (TOML) as used.
+    pub truck_toml: String,
+    /// Where the truck came from, for the report.
+    pub truck_source: String,
+    /// [`StudySettings::quick`].
+    pub quick: bool,
+    /// [`StudySettings::pop`].
+    pub pop: usize,
+    /// [`StudySettings::gens`].
+    pub gens: usize,
+    /// [`StudySettings::seed`].
+    pub seed: u64,
+    /// [`StudySettings::algorithm`].
+    pub algorithm: String,
+    /// [`StudySettings::road_seed`].
+    pub road_seed: u64,
+    /// [`StudySettings::png`].
+    pub png: bool,
+    /// [`StudySettings::robust`].
+    pub robust: Option<ScenarioSpec>,
+    /// [`StudySettings::holdout_seeds`].
+    pub holdout_seeds: Option<SeedList>,
+    /// [`StudySettings::holdout_front`].
+    pub holdout_front: Option<usize>,
+    /// [`StudySettings::cabin_objective`].
+    pub cabin_objective: CabinObjective,
+}
+
+impl StudyStart {
+    /// The start of `s`.
+    pub fn of(s: &StudySettings) -> StudyStart {
+        StudyStart {
+            truck_toml: s.truck.to_toml_string(),
+            truck_source: s.truck_source.clone(),
+            quick: s.quick,
+            pop: s.pop,
+            gens: s.gens,
+            seed: s.seed,
+            algorithm: s.algorithm.clone(),
+            road_seed: s.road_seed,
+            png: s.png,
+            robust: s.robust.clone(),
+            holdout_seeds: s.holdout_seeds.clone(),
+            holdout_front: s.holdout_front,
+            cabin_objective: s.cabin_objective,
+        }
+    }
+
+    /// Reads the start of the study in `dir`, if it wrote one.
+    pub fn read(dir: &Path) -> Result<Option<StudyStart>> {
+        let path = dir.join(files::START);
+        if !path.exists() {
+            return Ok(None);
+        }
+        super::saved::read_json(&path).map(Some)
+    }
+
+    /// The settings of a fresh start of this study into `out`.
+    pub fn settings(&self, out: &Path) -> Result<StudySettings> {
+        let truck = TruckSpec::from_toml_str(&self.truck_toml, &out.join(files::START).display().to_string())?;
+        Ok(StudySettings {
+            truck,
+            truck_source: self.truck_source.clone(),
+            out: out.to_path_buf(),
+            quick: self.quick,
+            pop: self.pop,
+            gens: self.gens,
+            seed: self.seed,
+            algorithm: self.algorithm.clone(),
+            road_seed: self.road_seed,
+            png: self.png,
+            resume: false,
+            robust: self.robust.clone(),
+            holdout_seeds: self.holdout_seeds.clone(),
+            holdout_front: self.holdout_front,
+            cabin_objective: self.cabin_objective,
+        })
+    }
+}
+
 /// Training roads of `study --robust`: seeds 1-8.
 pub const ROBUST_STUDY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
 
@@ -228,9 +314,28 @@ pub fn run_study(
 ) -> Result<Option<StudyOutcome>> {
     let dir = &settings.out;
     let opt_dir = dir.join(files::OPTIMIZE_DIR);
+    let checkpoint_file = opt_dir.join("checkpoint.json");
+    if settings.resume && !checkpoint_file.exists() {
+        // Stopped before the first checkpoint: nothing but the validation
+        // was done, so the study starts again as it was started.
+        return match StudyStart::read(dir)? {
+            Some(start) => run_study(&start.settings(dir)?, observer),
+            None => Err(Error::invalid(
+                &checkpoint_file.display().to_string(),
+                "checkpoint",
+                "missing",
+                "a study to resume: this folder holds no study's start (optimize/start.json) \
+                 or checkpoint",
+            )),
+        };
+    }
     let checkpoint = if settings.resume {
-        Some(Checkpoint::read(&opt_dir.join("checkpoint.json"))?)
+        Some(Checkpoint::read(&checkpoint_file)?)
     } else {
+        // What `--resume` starts again from if the study stops before its
+        // first checkpoint.
+        std::fs::create_dir_all(&opt_dir).map_err(|e| Error::io(&opt_dir, e))?;
+        write_json(dir.join(files::START), &StudyStart::of(settings))?;
         None
     };
     let (truck, scenario, robust, holdout_seeds, holdout_front) = match &checkpoint {
