@@ -40,6 +40,25 @@ impl TruckFileArgs {
     }
 }
 
+/// `truck` with the design file `p` applied: its strut values and, with a
+/// `control` block, its controller (docs/control.md), checked together
+/// (the semi-active valve's range holds the design's orifice).
+pub fn with_design_file(
+    truck: &TruckSpec,
+    p: &std::path::Path,
+) -> haulride::error::Result<TruckSpec> {
+    let source = p.display().to_string();
+    let (design, control) = haulride::control::design::read_design_file(p)?;
+    let mut truck = truck.clone();
+    if let Some(c) = control {
+        let x = design.resolved(&truck);
+        let x = x.values();
+        c.validate(&source, "control", [x[6], x[7]])?;
+        truck.control.controller = c;
+    }
+    design.apply(&truck, &source)
+}
+
 /// `--truck` and `--design`: the truck with a design's struts.
 #[derive(clap::Args, Clone, Debug)]
 pub struct TruckArgs {
@@ -55,21 +74,11 @@ pub struct TruckArgs {
 impl TruckArgs {
     /// The truck with the design applied.
     pub fn read(&self) -> haulride::error::Result<TruckSpec> {
-        let mut truck = self.file.read()?;
-        let Some(p) = &self.design else {
-            return Ok(truck);
-        };
-        let source = p.display().to_string();
-        let (design, control) = haulride::control::design::read_design_file(p)?;
-        if let Some(c) = control {
-            let x = design.resolved(&truck);
-            let x = x.values();
-            c.validate(&source, "control", [x[6], x[7]])?;
-            truck.control.controller = c;
+        let truck = self.file.read()?;
+        match &self.design {
+            Some(p) => with_design_file(&truck, p),
+            None => Ok(truck),
         }
-        // The design's strut values and controller checked together (the
-        // semi-active valve's range holds the design's orifice).
-        design.apply(&truck, &source)
     }
 
     /// Name for reports: the file or "CAT 775 preset".

@@ -187,7 +187,12 @@ fn check_start_options(a: &Args, start: &haulride::paper::pipeline::StudyStart) 
     same(&dir, "--pop", b.pop, start.pop)?;
     same(&dir, "--gens", b.gens, start.gens)?;
     same(&dir, "--seed", b.seed, start.seed)?;
-    same(&dir, "--algorithm", b.algorithm.as_deref(), start.algorithm.as_str())?;
+    same(
+        &dir,
+        "--algorithm",
+        b.algorithm.as_deref(),
+        start.algorithm.as_str(),
+    )?;
     same_truck(&dir, &a.truck, Some(&start.truck_toml))?;
     same(&dir, "--road-seed", a.road_seed, start.road_seed)?;
     same(
@@ -316,9 +321,7 @@ pub fn run(a: Args) -> Result<()> {
                 "the study in {} stopped before its first checkpoint: starting it again with \
                  the settings it was started with ({})",
                 a.out.display(),
-                a.out
-                    .join(haulride::paper::data::files::START)
-                    .display()
+                a.out.join(haulride::paper::data::files::START).display()
             );
         }
     } else if a.resume {

@@ -7,7 +7,7 @@ use haulride::error::Error;
 use haulride::exposure::{
     heat_map, hours_table, sweep, to_csv, RoadLevel, SweepDesign, SweepReport, SweepSpec,
 };
-use haulride::input::design::{Design, PartialDesign};
+use haulride::input::design::Design;
 use haulride::input::load::LoadCase;
 use haulride::road::Iso8608Class;
 use haulride::tuning::PAPER_TABLE4;
@@ -35,7 +35,7 @@ pub struct Args {
     loads: String,
     /// Designs, comma-separated: R (the truck file's struts), O (key point O
     /// of --keypoints, or the paper's Table 4 O without it), or a design
-    /// JSON file.
+    /// JSON file (with its optional `control` block, as `--design`).
     #[arg(long, value_name = "R,O,FILE", default_value = "R,O")]
     designs: String,
     /// keypoints.json of a study, for the design O.
@@ -283,7 +283,7 @@ pub fn run(a: Args) -> Result<()> {
                 let name = p
                     .file_stem()
                     .map_or(file.to_string(), |n| n.to_string_lossy().into_owned());
-                design(&name, PartialDesign::read(&p)?.apply(&truck, file)?)
+                design(&name, crate::common::with_design_file(&truck, &p)?)
             }
         })
     })?;

@@ -297,3 +297,61 @@ fn control_options_are_checked() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--control"), "{err}");
 }
+
+/// A design file with a `control` block runs its controller in `sweep`
+/// (`--designs FILE` and `--design FILE` alike), as in `simulate`: the
+/// same struts without the block give another a_w.
+#[test]
+fn sweep_runs_a_design_files_controller() {
+    let dir = empty_dir("control-sweep");
+    let struts = r#""P_g0f_kpa": 2700.0, "D_dvf_mm": 6.0, "D_dvr_mm": 7.0"#;
+    let passive = dir.join("passive.json");
+    std::fs::write(&passive, format!("{{{struts}}}")).unwrap();
+    let semi = dir.join("semi.json");
+    std::fs::write(
+        &semi,
+        format!(
+            r#"{{{struts}, "control": {{"kind": "semi-active", "law": {{"beta_sky": [40.0, 40.0]}}}}}}"#
+        ),
+    )
+    .unwrap();
+    let hours = |name: &str, args: &[&str]| -> Vec<f64> {
+        let out = dir.join(name);
+        let mut all = vec![
+            "sweep",
+            "--classes",
+            "D",
+            "--speeds-kmh",
+            "20",
+            "--loads",
+            "empty",
+            "--seeds",
+            "1",
+            "--duration-s",
+            "20",
+            "--quiet",
+            "--json",
+            "--force",
+            "--out",
+        ];
+        let o = out.display().to_string();
+        all.push(&o);
+        all.extend_from_slice(args);
+        let (code, stdout, err) = haulride(&all);
+        assert_eq!(code, 0, "{err}");
+        json(&stdout)["cells"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["a_w_mps2"].as_f64().unwrap())
+            .collect()
+    };
+    let (p, s) = (passive.display().to_string(), semi.display().to_string());
+    let both = hours("both", &["--designs", &format!("{p},{s}")]);
+    assert_eq!(both.len(), 2);
+    assert_ne!(both[0], both[1], "the controller changes the ride");
+    // `--design FILE` makes the same truck as `--designs FILE`.
+    let via_truck = hours("via-truck", &["--designs", "R", "--design", &s]);
+    assert_eq!(via_truck, vec![both[1]]);
+    let _ = std::fs::remove_dir_all(dir);
+}

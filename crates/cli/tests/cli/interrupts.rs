@@ -311,7 +311,10 @@ fn a_study_stopped_in_every_stage_resumes_to_the_uninterrupted_files() {
     // A --resume contradicting the settings it started with is refused.
     let (code, _, err) = haulride(&["study", "--resume", "--out", d, "--seed", "7"]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--seed") && err.contains('7') && err.contains('1'), "{err}");
+    assert!(
+        err.contains("--seed") && err.contains('7') && err.contains('1'),
+        "{err}"
+    );
     // A folder with no study in it has nothing to continue.
     let empty = fresh_dir("int-empty");
     std::fs::create_dir_all(&empty).unwrap();
@@ -320,7 +323,11 @@ fn a_study_stopped_in_every_stage_resumes_to_the_uninterrupted_files() {
     assert!(err.contains("nothing to continue"), "{err}");
     let _ = std::fs::remove_dir_all(empty);
     let stops = [
-        ("optimisation", "--resume", "stopped during the optimisation"),
+        (
+            "optimisation",
+            "--resume",
+            "stopped during the optimisation",
+        ),
         (
             "holdout",
             "--resume",

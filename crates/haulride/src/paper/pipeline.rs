@@ -138,7 +138,10 @@ impl StudyStart {
 
     /// The settings of a fresh start of this study into `out`.
     pub fn settings(&self, out: &Path) -> Result<StudySettings> {
-        let truck = TruckSpec::from_toml_str(&self.truck_toml, &out.join(files::START).display().to_string())?;
+        let truck = TruckSpec::from_toml_str(
+            &self.truck_toml,
+            &out.join(files::START).display().to_string(),
+        )?;
         Ok(StudySettings {
             truck,
             truck_source: self.truck_source.clone(),
@@ -321,7 +324,7 @@ pub fn run_study(
         return match StudyStart::read(dir)? {
             Some(start) => run_study(&start.settings(dir)?, observer),
             None => Err(Error::invalid(
-                &checkpoint_file.display().to_string(),
+                checkpoint_file.display().to_string(),
                 "checkpoint",
                 "missing",
                 "a study to resume: this folder holds no study's start (optimize/start.json) \
