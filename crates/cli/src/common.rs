@@ -6,6 +6,30 @@ use haulride::input::truck::TruckSpec;
 use haulride_optim::runner::CampaignSettings;
 use std::path::PathBuf;
 
+/// A truck for an objective 1 taken at the seat pan (`--cabin-objective
+/// seat-aw`) must have a `[seat]` section: the error names the truck file
+/// (`label`), the missing section and the objective.
+pub fn check_seat_objective(
+    truck: &TruckSpec,
+    label: &str,
+    cabin: haulride::tuning::CabinObjective,
+) -> Result<()> {
+    if cabin.needs_seat() && truck.seat.is_none() {
+        return Err(haulride::error::Error::invalid(
+            label,
+            "[seat]",
+            "missing",
+            format!(
+                "--cabin-objective {} takes objective 1 at the seat pan: the truck file needs a \
+                 [seat] section (the suspended seat, docs/wbv.md)",
+                cabin.name()
+            ),
+        )
+        .into());
+    }
+    Ok(())
+}
+
 /// `--truck`: the truck alone.
 #[derive(clap::Args, Clone, Debug)]
 pub struct TruckFileArgs {

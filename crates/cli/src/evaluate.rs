@@ -30,6 +30,7 @@ pub fn run(a: Args) -> Result<()> {
     // The design (if any) is applied to the truck by TruckArgs::read.
     let truck = a.truck.read()?;
     let scenario = a.scenarios.base();
+    crate::common::check_seat_objective(&truck, &a.truck.label(), scenario.cabin_objective)?;
     if truck.control.controller != ControlDesign::Passive {
         return run_controlled(&truck, &a, &scenario);
     }

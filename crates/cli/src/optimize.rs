@@ -133,6 +133,7 @@ impl Target {
     fn build(name: &str, a: &Args) -> Result<Target> {
         if name == SUSPENSION_PROBLEM {
             let t = a.truck.read()?;
+            crate::common::check_seat_objective(&t, &a.truck.label(), a.scenarios.cabin())?;
             let mut study = TuningStudy::with_scenarios(
                 &t,
                 &a.scenarios.base(),

@@ -37,6 +37,10 @@ pub enum CabinChoice {
     /// Wk; k = 1.4, 1.4, 1).
     #[value(name = "a_v")]
     AV,
+    /// ISO 2631-1 Wk-weighted RMS a_w at the seat pan of the truck's
+    /// suspended seat (its `[seat]` section).
+    #[value(name = "seat-aw")]
+    SeatAw,
 }
 
 impl From<CabinChoice> for CabinObjective {
@@ -45,6 +49,7 @@ impl From<CabinChoice> for CabinObjective {
             CabinChoice::Unweighted => CabinObjective::Unweighted,
             CabinChoice::Weighted => CabinObjective::Weighted,
             CabinChoice::AV => CabinObjective::AV,
+            CabinChoice::SeatAw => CabinObjective::SeatAw,
         }
     }
 }

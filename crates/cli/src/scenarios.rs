@@ -63,8 +63,9 @@ pub struct ScenarioArgs {
     pub scenarios: Option<PathBuf>,
     /// Objective 1: `unweighted` RMS cabin acceleration at the cabin CG (the
     /// paper's, the default), `weighted`: ISO 2631-1 Wk a_w at the driver
-    /// seat, or `a_v`: the ISO 2631-1 three-axis vector sum at the driver
-    /// seat (Wd, Wd, Wk; k = 1.4, 1.4, 1).
+    /// seat, `a_v`: the ISO 2631-1 three-axis vector sum at the driver
+    /// seat (Wd, Wd, Wk; k = 1.4, 1.4, 1), or `seat-aw`: ISO 2631-1 Wk a_w
+    /// at the pan of the truck's suspended seat (its `[seat]`).
     #[arg(long, value_enum)]
     pub cabin_objective: Option<CabinChoice>,
 }

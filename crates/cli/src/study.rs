@@ -40,8 +40,9 @@ pub struct Args {
     #[command(flatten)]
     holdout: HoldoutArgs,
     /// Objective 1: `unweighted` RMS at the cabin CG (the paper's),
-    /// `weighted` (ISO 2631-1 Wk a_w at the seat) or `a_v` (the ISO 2631-1
-    /// three-axis vector sum at the seat).
+    /// `weighted` (ISO 2631-1 Wk a_w at the seat point of the floor), `a_v`
+    /// (the ISO 2631-1 three-axis vector sum there) or `seat-aw` (Wk a_w at
+    /// the pan of the truck's suspended seat).
     #[arg(long, value_enum)]
     cabin_objective: Option<CabinChoice>,
     /// Also write PNG copies of the figures.
@@ -297,6 +298,11 @@ pub fn run(a: Args) -> Result<()> {
     settings.road_seed = a.road_seed.unwrap_or(1);
     settings.png = a.png;
     settings.cabin_objective = a.cabin_objective.unwrap_or(CabinChoice::Unweighted).into();
+    crate::common::check_seat_objective(
+        &settings.truck,
+        &a.truck.label(),
+        settings.cabin_objective,
+    )?;
     if a.robust {
         settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
     }

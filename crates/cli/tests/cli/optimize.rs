@@ -217,3 +217,106 @@ fn optimize_with_the_a_v_cabin_objective() {
     assert!(err.contains("a_v"), "{err}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// `--cabin-objective seat-aw`: objective 1 is the `Wk` a_w at the pan of
+/// the truck's suspended seat, for the optimiser and `evaluate` alike, the
+/// checkpoint keeps it; a truck file without `[seat]` and controlled
+/// struts are refused with the file, the section and the flag named.
+#[test]
+fn optimize_with_the_seat_pan_objective() {
+    let dir = temp_dir("seat-aw");
+    let d = dir.to_str().unwrap();
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--pop",
+        "8",
+        "--gens",
+        "2",
+        "--cabin-objective",
+        "seat-aw",
+        "--holdout-front",
+        "0",
+        "--out",
+        d,
+        "--quiet",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let k: serde_json::Value = serde_json::from_str(&read(&dir.join("keypoints.json"))).unwrap();
+    let md = read(&dir.join("keypoints.md"));
+    assert!(md.contains("`--cabin-objective seat-aw`"), "{md}");
+    let cp: serde_json::Value = serde_json::from_str(&read(&dir.join("checkpoint.json"))).unwrap();
+    assert_eq!(cp["context"]["scenario"]["cabin_objective"], "seat-aw");
+    let evaluate = |objective: &str| -> serde_json::Value {
+        let (code, out, err) = haulride(&["evaluate", "--cabin-objective", objective, "--json"]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let pan = evaluate("seat-aw");
+    assert_eq!(pan["cabin_accel_rms_mps2"], k["R"]["cabin_accel_rms_mps2"]);
+    // The seat moves objective 1 away from the floor's a_w; the chassis
+    // objectives do not depend on it.
+    let floor = evaluate("weighted");
+    let (p, f) = (
+        pan["cabin_accel_rms_mps2"].as_f64().unwrap(),
+        floor["cabin_accel_rms_mps2"].as_f64().unwrap(),
+    );
+    assert!((p / f - 1.0).abs() > 0.02, "pan {p} vs floor {f}");
+    assert_eq!(pan["chassis_roll_rms_deg"], floor["chassis_roll_rms_deg"]);
+    // A truck file without a seat.
+    let preset =
+        read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/cat775.toml"));
+    let start = preset.find("\n[seat]").unwrap();
+    let end = start + 1 + preset[start + 1..].find("\n[").unwrap();
+    let seatless = dir.join("seatless.toml");
+    std::fs::write(&seatless, format!("{}{}", &preset[..start], &preset[end..])).unwrap();
+    let s = seatless.to_str().unwrap();
+    for cmd in ["optimize", "evaluate"] {
+        let out = dir.join(format!("seatless-{cmd}"));
+        let (code, _, err) = haulride(
+            &[
+                cmd,
+                "--truck",
+                s,
+                "--cabin-objective",
+                "seat-aw",
+                "--pop",
+                "8",
+                "--gens",
+                "2",
+                "--out",
+                out.to_str().unwrap(),
+            ]
+            .into_iter()
+            .take(if cmd == "evaluate" { 5 } else { 11 })
+            .collect::<Vec<_>>(),
+        );
+        assert_ne!(code, 0, "{cmd}");
+        assert!(
+            err.contains(s) && err.contains("[seat]") && err.contains("seat-aw"),
+            "{cmd}: {err}"
+        );
+    }
+    // The floor's objectives need no seat.
+    let (code, _, err) = haulride(&["evaluate", "--truck", s, "--cabin-objective", "weighted"]);
+    assert_eq!(code, 0, "{err}");
+    // Controlled struts are tuned on the unweighted cabin r.m.s. only.
+    let (code, _, err) = haulride(&[
+        "optimize",
+        "--control",
+        "semi-active",
+        "--cabin-objective",
+        "seat-aw",
+        "--pop",
+        "8",
+        "--gens",
+        "2",
+        "--out",
+        dir.join("controlled").to_str().unwrap(),
+    ]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("--cabin-objective") && err.contains("seat-aw"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}

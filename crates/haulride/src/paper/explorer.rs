@@ -55,6 +55,7 @@ fn objective_labels(c: CabinObjective) -> [&'static str; 3] {
         CabinObjective::Unweighted => "cabin acceleration RMS",
         CabinObjective::Weighted => "seat a_w (Wk)",
         CabinObjective::AV => "seat a_v",
+        CabinObjective::SeatAw => "seat-pan a_w (Wk)",
     };
     [cabin, "chassis roll RMS", "chassis pitch RMS"]
 }

@@ -16,19 +16,34 @@
 //!   same results; the fused ones (AVX2, AVX-512) agree with the unfused
 //!   ones to rounding ([`Kernel::fused`], docs/performance.md).
 
+use super::ride::SeatRide;
 use super::rk4::{self, entry_time, Drive};
 use super::stats::LaneStats;
 use super::{check_run, road_input, step_count, Statistics};
+use crate::comfort::WeightingFilter;
 use crate::error::Result;
 use crate::input::manoeuvre::DrivingProfile;
 use crate::lanes::count::{self, Counting, OpCount};
 use crate::lanes::{Kernel, Lanes, F4, MAX_LANES};
 use crate::model::kernel::{LaneModel, LaneStates};
+use crate::model::seat::SeatLanes;
 use crate::model::{Inertial, Model, RoadInput, State, N_STATE};
 use crate::road::RoadProfile;
 
 pub use super::rk4::LaneFailure;
 pub use super::stats::{SeatWeighting, MAX_SECTIONS};
+
+/// The suspended seats of a batch (one per lane, [`SeatLanes`]) riding on
+/// the cab floor in the same time loop ([`super::SeatRide`]), with the
+/// pan's vertical acceleration weighted on the fly by `wk` (ISO 2631-1
+/// `Wk` at the run's rate): each lane's [`Statistics::seat_ride`].
+#[derive(Clone, Copy, Debug)]
+pub struct BatchSeats<'a> {
+    /// The seats, lane `l` riding on lane `l`'s truck.
+    pub seats: &'a SeatLanes,
+    /// The pan's weighting filter.
+    pub wk: &'a WeightingFilter,
+}
 
 /// The road and manoeuvre input of every RK4 stage of one run: entry `2i`
 /// at step `t_i`, entry `2i + 1` at `t_i + dt/2`.
@@ -158,6 +173,34 @@ pub fn integrate_batch_with(
     table: &DriveTable,
     seat: Option<&SeatWeighting>,
 ) -> BatchStatistics {
+    integrate_batch_seated(kernel, model, y0, table, seat, None)
+}
+
+/// [`integrate_batch_with`] with, given `ride`, a suspended seat riding on
+/// each lane's cab floor (one way: the trucks' statistics are those of
+/// the runs without seats, bit for bit); each lane's statistics then carry
+/// its seat's ([`Statistics::seat_ride`], with the pan's `Wk` sums).
+///
+/// # Panics
+///
+/// As [`integrate_batch_with`], and if `ride` has another number of lanes
+/// than `model`.
+pub fn integrate_batch_seated(
+    kernel: Kernel,
+    model: &LaneModel,
+    y0: &LaneStates,
+    table: &DriveTable,
+    seat: Option<&SeatWeighting>,
+    ride: Option<BatchSeats<'_>>,
+) -> BatchStatistics {
+    if let Some(r) = &ride {
+        assert!(
+            r.seats.lanes() == model.lanes(),
+            "{} seats for {} lanes",
+            r.seats.lanes(),
+            model.lanes()
+        );
+    }
     assert!(
         kernel.available(),
         "the CPU cannot run the {} kernel",
@@ -183,7 +226,11 @@ pub fn integrate_batch_with(
                 std::array::from_fn(|i| std::array::from_fn(|l| y0[i][(first + l).min(last)]));
             (model.shifted(first), y)
         };
-        let (runs, failure) = run_kernel(kernel, &pass_model, &pass_y0, table, seat);
+        let pass_seats = ride.map(|r| r.seats.shifted(first));
+        let pass_ride = ride
+            .zip(pass_seats.as_ref())
+            .map(|(r, seats)| BatchSeats { seats, wk: r.wk });
+        let (runs, failure) = run_kernel(kernel, &pass_model, &pass_y0, table, seat, pass_ride);
         let n = kernel.lanes().min(model.lanes() - first);
         out.runs.extend(runs.into_iter().take(n));
         out.failure[first..first + n].copy_from_slice(&failure[..n]);
@@ -203,16 +250,17 @@ fn run_kernel(
     y0: &LaneStates,
     table: &DriveTable,
     seat: Option<&SeatWeighting>,
+    ride: Option<BatchSeats<'_>>,
 ) -> Pass {
     match kernel {
-        Kernel::Scalar => run::<f64>(model, y0, table, seat),
+        Kernel::Scalar => run::<f64>(model, y0, table, seat, ride),
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2 (asserted by the caller).
-        Kernel::Avx2 => unsafe { run_avx2(model, y0, table, seat) },
+        Kernel::Avx2 => unsafe { run_avx2(model, y0, table, seat, ride) },
         #[cfg(all(target_arch = "x86_64", haulride_avx512))]
         // SAFETY: the CPU has AVX-512F (asserted by the caller).
-        Kernel::Avx512 => unsafe { run_avx512(model, y0, table, seat) },
-        _ => run::<F4>(model, y0, table, seat),
+        Kernel::Avx512 => unsafe { run_avx512(model, y0, table, seat, ride) },
+        _ => run::<F4>(model, y0, table, seat, ride),
     }
 }
 
@@ -223,8 +271,9 @@ fn run_avx2(
     y0: &LaneStates,
     table: &DriveTable,
     seat: Option<&SeatWeighting>,
+    ride: Option<BatchSeats<'_>>,
 ) -> Pass {
-    run::<crate::lanes::x86::Avx2F4>(model, y0, table, seat)
+    run::<crate::lanes::x86::Avx2F4>(model, y0, table, seat, ride)
 }
 
 #[cfg(all(target_arch = "x86_64", haulride_avx512))]
@@ -234,31 +283,51 @@ fn run_avx512(
     y0: &LaneStates,
     table: &DriveTable,
     seat: Option<&SeatWeighting>,
+    ride: Option<BatchSeats<'_>>,
 ) -> Pass {
-    run::<crate::lanes::x86::Avx512F8>(model, y0, table, seat)
+    run::<crate::lanes::x86::Avx512F8>(model, y0, table, seat, ride)
 }
 
 /// The time loop for `V::N` lanes at a time with the objectives'
-/// statistics.
+/// statistics (and, with `ride`, the seats riding on the floor).
 #[inline(always)]
 fn run<V: Lanes>(
     model: &LaneModel,
     y0: &LaneStates,
     table: &DriveTable,
     seat: Option<&SeatWeighting>,
+    ride: Option<BatchSeats<'_>>,
 ) -> Pass {
     let start: [V; N_STATE] = std::array::from_fn(|i| V::from_array(&y0[i]));
     let mut stats = LaneStats::<V, false>::new(&start, model.seat(), seat);
     let inputs = &table.inputs[..2 * table.steps + 1];
+    let Some(r) = ride else {
+        let failure = rk4::run(
+            model,
+            &start,
+            table.dt,
+            table.steps,
+            &mut TableDrive(inputs),
+            &mut stats,
+        );
+        return (stats.finish(V::N), failure);
+    };
+    let seats = SeatRide::<V>::new(r.seats, model.seat(), Some(r.wk), false);
+    let mut both = (stats, seats);
     let failure = rk4::run(
         model,
         &start,
         table.dt,
         table.steps,
         &mut TableDrive(inputs),
-        &mut stats,
+        &mut both,
     );
-    (stats.finish(V::N), failure)
+    let (stats, seats) = both;
+    let mut runs = stats.finish(V::N);
+    for (run, s) in runs.iter_mut().zip(seats.finish(V::N)) {
+        run.seat_ride = Some(s);
+    }
+    (runs, failure)
 }
 
 /// The lane operations of one run of `model` from `y0` over the inputs of

@@ -27,10 +27,11 @@ use crate::input::manoeuvre::DrivingProfile;
 use crate::input::truck::{Struts, TruckSpec};
 use crate::lanes::Kernel;
 use crate::model::kernel::pack_states;
+use crate::model::seat::{SeatLanes, SeatParams};
 use crate::model::{solve_equilibrium, state_name, Model, Params, State};
 use crate::road::RoadProfile;
 use crate::sim::scenario::{generated_road, road_length_for};
-use crate::sim::side_by_side::{integrate_batch_with, DriveTable, SeatWeighting};
+use crate::sim::side_by_side::{integrate_batch_seated, BatchSeats, DriveTable, SeatWeighting};
 use crate::sim::Statistics;
 use rayon::prelude::*;
 use std::sync::{Arc, OnceLock};
@@ -54,6 +55,9 @@ pub struct RoadScenario {
     profiles: Vec<DrivingProfile>,
     /// The truck's parameters in each run's load case.
     params: Vec<Params>,
+    /// The truck's suspended seat, when objective 1 is taken at its pan
+    /// ([`CabinObjective::needs_seat`]).
+    seat: Option<SeatParams>,
     /// The per-case inputs of every step, built on first use and shared by
     /// clones.
     inputs: SharedInputs,
@@ -64,21 +68,42 @@ pub struct RoadScenario {
 type SharedInputs = OnceLock<Arc<Vec<Result<CaseInputs>>>>;
 
 /// What every run of one case is given: its road and manoeuvre inputs and,
-/// for a seat objective, the seat filter.
+/// for a seat objective, the seat filter (at the floor's seat point) or
+/// the pan's `Wk` filter (a seat-pan objective).
 #[derive(Debug)]
 struct CaseInputs {
     table: DriveTable,
     seat: Option<SeatWeighting>,
+    pan: Option<WeightingFilter>,
 }
 
 impl RoadScenario {
-    /// Prepares the scenario for `truck` (road generated once).
+    /// Prepares the scenario for `truck` (road generated once). A
+    /// seat-pan objective ([`CabinObjective::SeatAw`]) needs the truck's
+    /// `[seat]` section.
     pub fn new(truck: &TruckSpec, scenario: &TuningScenario) -> Result<RoadScenario> {
         if scenario.cases.is_empty() {
             return Err(Error::Scenario(
                 "the optimisation scenario has no runs".into(),
             ));
         }
+        let seat = if scenario.cabin_objective.needs_seat() {
+            let spec = truck.seat.as_ref().ok_or_else(|| {
+                Error::invalid(
+                    "truck",
+                    "[seat]",
+                    "missing",
+                    format!(
+                        "--cabin-objective {} takes objective 1 at the seat pan: the truck \
+                         needs a [seat] section (the preset's is in docs/wbv.md)",
+                        scenario.cabin_objective.name()
+                    ),
+                )
+            })?;
+            Some(SeatParams::new(spec))
+        } else {
+            None
+        };
         let profiles = scenario
             .cases
             .iter()
@@ -105,6 +130,7 @@ impl RoadScenario {
                 .iter()
                 .map(|c| Params::new(truck, c.load))
                 .collect(),
+            seat,
             profiles,
             inputs: Default::default(),
         })
@@ -195,7 +221,7 @@ impl RoadScenario {
             .zip(&self.params)
             .map(|((_, profile), params)| {
                 let seat = match self.scenario.cabin_objective {
-                    CabinObjective::Unweighted => None,
+                    CabinObjective::Unweighted | CabinObjective::SeatAw => None,
                     CabinObjective::Weighted => {
                         let filter = WeightingFilter::new(Weighting::Wk, 1.0 / dt)
                             .map_err(Error::Comfort)?;
@@ -213,8 +239,13 @@ impl RoadScenario {
                         ))
                     }
                 };
+                let pan = if self.scenario.cabin_objective.needs_seat() {
+                    Some(WeightingFilter::new(Weighting::Wk, 1.0 / dt).map_err(Error::Comfort)?)
+                } else {
+                    None
+                };
                 let table = DriveTable::new(&self.road, params.L, profile, dt)?;
-                Ok(CaseInputs { table, seat })
+                Ok(CaseInputs { table, seat, pan })
             })
             .collect()
     }
@@ -292,12 +323,21 @@ impl RoadScenario {
             let models: Vec<&Model> = lanes.iter().map(|l| &l.model).collect();
             let states: Vec<&State> = lanes.iter().map(|l| &l.y0).collect();
             let batch = Model::side_by_side(&models);
-            let run = integrate_batch_with(
+            let seats = self
+                .seat
+                .as_ref()
+                .map(|p| SeatLanes::side_by_side(&vec![p.clone(); lanes.len()]));
+            let ride = seats
+                .as_ref()
+                .zip(inputs.pan.as_ref())
+                .map(|(seats, wk)| BatchSeats { seats, wk });
+            let run = integrate_batch_seated(
                 kernel,
                 &batch,
                 &pack_states(&states),
                 &inputs.table,
                 inputs.seat.as_ref(),
+                ride,
             );
             for (k, lane) in lanes.iter().enumerate() {
                 let d = lane.design;
@@ -327,6 +367,7 @@ impl RoadScenario {
                         objectives[0] = (int / t).sqrt();
                     }
                     CabinObjective::AV => objectives[0] = seat_a_v(&stats[d]),
+                    CabinObjective::SeatAw => objectives[0] = pan_a_w(&stats[d]),
                 }
                 out.objectives = objectives;
                 out.strokes_mm = strokes;
@@ -362,6 +403,22 @@ fn seat_a_v(stats: &[Statistics]) -> f64 {
         n += x.samples;
         let c = x.sum_centred2();
         sum += (0..3).map(|i| k[i] * k[i] * c[i]).sum::<f64>();
+    }
+    (sum / n.max(1) as f64).sqrt()
+}
+
+/// The seat pan's `Wk` r.m.s. `a_w` over the runs (ISO 2631-1 6.4.2):
+/// each run's mean-removed sum of squares pooled over the samples of
+/// every run; NaN if a run had no seat.
+fn pan_a_w(stats: &[Statistics]) -> f64 {
+    let mut n = 0usize;
+    let mut sum = 0.0;
+    for s in stats {
+        let Some((ride, pan)) = s.seat_ride.as_ref().and_then(|r| Some((r, r.pan?))) else {
+            return f64::NAN;
+        };
+        n += ride.samples;
+        sum += pan.sum_centred2(ride.samples);
     }
     (sum / n.max(1) as f64).sqrt()
 }

@@ -40,6 +40,14 @@ pub enum CabinObjective {
     /// the samples of all of them.
     #[serde(rename = "a_v")]
     AV,
+    /// The ISO 2631-1 `Wk`-weighted r.m.s. `a_w` of the vertical
+    /// acceleration at the seat pan of the truck's suspended seat (its
+    /// `[seat]` section), the seat riding on the cab floor in every run
+    /// (docs/wbv.md, "Seat tuning"), each record's mean removed: the
+    /// `seat.pan.a_w_mps2` that `simulate` reports for the same run. Over
+    /// several runs, `a_w^2` is averaged over the samples of all of them.
+    #[serde(rename = "seat-aw")]
+    SeatAw,
 }
 
 impl CabinObjective {
@@ -49,6 +57,7 @@ impl CabinObjective {
             CabinObjective::Unweighted => "unweighted",
             CabinObjective::Weighted => "weighted",
             CabinObjective::AV => "a_v",
+            CabinObjective::SeatAw => "seat-aw",
         }
     }
 
@@ -60,12 +69,21 @@ impl CabinObjective {
             CabinObjective::AV => {
                 "the ISO 2631-1 three-axis vector sum a_v at the driver seat (Wd, Wd, Wk; k = 1.4, 1.4, 1)"
             }
+            CabinObjective::SeatAw => {
+                "the ISO 2631-1 Wk-weighted a_w at the seat pan of the suspended seat"
+            }
         }
+    }
+
+    /// True when the truck's suspended seat rides in the runs (the
+    /// objective is taken at its pan).
+    pub fn needs_seat(self) -> bool {
+        self == CabinObjective::SeatAw
     }
 }
 
 /// The words of the file formats and front ends: `unweighted`,
-/// `weighted` or `a_v`. The error is what is allowed.
+/// `weighted`, `a_v` or `seat-aw`. The error is what is allowed.
 impl std::str::FromStr for CabinObjective {
     type Err = &'static str;
 
@@ -74,7 +92,8 @@ impl std::str::FromStr for CabinObjective {
             "unweighted" => Ok(CabinObjective::Unweighted),
             "weighted" => Ok(CabinObjective::Weighted),
             "a_v" | "av" => Ok(CabinObjective::AV),
-            _ => Err("must be `unweighted` (the paper's RMS at the cabin CG), `weighted` (ISO 2631-1 Wk a_w at the seat) or `a_v` (ISO 2631-1 three-axis vector sum at the seat)"),
+            "seat-aw" => Ok(CabinObjective::SeatAw),
+            _ => Err("must be `unweighted` (the paper's RMS at the cabin CG), `weighted` (ISO 2631-1 Wk a_w at the seat point of the floor), `a_v` (ISO 2631-1 three-axis vector sum at the seat point of the floor) or `seat-aw` (ISO 2631-1 Wk a_w at the pan of the suspended seat)"),
         }
     }
 }
