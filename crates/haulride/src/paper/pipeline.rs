@@ -25,6 +25,7 @@ use haulride_io::write_json;
 use haulride_optim::runner::{
     drive, Campaign, CampaignSettings, Checkpoint, Ending, Flow, HistoryRow, RunSummary,
 };
+use haulride_optim::PopulationState;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -71,6 +72,9 @@ pub struct StudySettings {
     /// What objective 1 measures (the paper's: [`CabinObjective::Unweighted`]),
     /// of the single road and of every scenario of a robust study.
     pub cabin_objective: CabinObjective,
+    /// The RK4 step (ms) of the optimisation's search under screening
+    /// ([`crate::tuning::screening`]); `None`: the scenarios' own step.
+    pub screen_step_ms: Option<f64>,
 }
 
 /// The settings a study started with, as `optimize/start.json` keeps them
@@ -105,6 +109,9 @@ pub struct StudyStart {
     pub holdout_front: Option<usize>,
     /// [`StudySettings::cabin_objective`].
     pub cabin_objective: CabinObjective,
+    /// [`StudySettings::screen_step_ms`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub screen_step_ms: Option<f64>,
 }
 
 impl StudyStart {
@@ -124,6 +131,7 @@ impl StudyStart {
             holdout_seeds: s.holdout_seeds.clone(),
             holdout_front: s.holdout_front,
             cabin_objective: s.cabin_objective,
+            screen_step_ms: s.screen_step_ms,
         }
     }
 
@@ -158,6 +166,7 @@ impl StudyStart {
             holdout_seeds: self.holdout_seeds.clone(),
             holdout_front: self.holdout_front,
             cabin_objective: self.cabin_objective,
+            screen_step_ms: self.screen_step_ms,
         })
     }
 }
@@ -196,6 +205,7 @@ impl StudySettings {
             holdout_seeds: None,
             holdout_front: None,
             cabin_objective: CabinObjective::Unweighted,
+            screen_step_ms: None,
         }
     }
 }
@@ -341,7 +351,8 @@ pub fn run_study(
         write_json(dir.join(files::START), &StudyStart::of(settings))?;
         None
     };
-    let (truck, scenario, robust, holdout_seeds, holdout_front) = match &checkpoint {
+    let (truck, scenario, robust, holdout_seeds, holdout_front, screen_step_ms) = match &checkpoint
+    {
         Some(cp) => {
             let file = opt_dir.join("checkpoint.json").display().to_string();
             let ctx = StudyContext::from_value(&cp.context, &file)?;
@@ -351,6 +362,7 @@ pub fn run_study(
                 ctx.robust,
                 ctx.holdout_seeds,
                 ctx.holdout_front,
+                ctx.screen_step_ms,
             )
         }
         None => (
@@ -366,6 +378,7 @@ pub fn run_study(
             }),
             settings.holdout_seeds.clone(),
             settings.holdout_front,
+            settings.screen_step_ms,
         ),
     };
     let truck = &truck;
@@ -393,6 +406,9 @@ pub fn run_study(
     if let Some(n) = holdout_front {
         study = study.with_holdout_front(n)?;
     }
+    if let Some(ms) = screen_step_ms {
+        study = study.with_screening(ms)?;
+    }
     // The study's scenario is the training set's first (its road is the
     // one the validation and Figure 2 show).
     let scenario = study.scenario().clone();
@@ -416,9 +432,25 @@ pub fn run_study(
     }
     let threads = rayon::current_num_threads();
     let mut summary = RunSummary::of(&campaign, &campaign_files, threads);
-    let key_points = study.write_key_points(&opt_dir, &campaign.front())?;
+    // Under screening the reported front is the one confirmed at the
+    // scenarios' own step.
+    let (front, screening) = study.final_front(
+        &opt_dir,
+        campaign.state.population(),
+        campaign.front(),
+        campaign.generation(),
+    )?;
+    if screening.is_some() {
+        summary.front_size = front.len();
+        summary.hypervolume_normalised = study.hypervolume_fn()(&front.objectives());
+    }
+    let key_points = study.write_key_points(&opt_dir, &front)?;
     summary.keypoints = key_points.as_ref().map(|k| k.json.clone());
-    write_json(opt_dir.join("run.json"), &summary)?;
+    crate::tuning::screening::write_run_json(
+        &opt_dir.join("run.json"),
+        &summary,
+        screening.as_ref(),
+    )?;
     // The campaign's own wall time, earlier sessions of a resumed run included.
     let optimisation_s = summary.wall_s;
 

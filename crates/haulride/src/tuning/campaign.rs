@@ -12,13 +12,15 @@ use super::problem::TuningProblem;
 use super::problem::FAILED_OBJECTIVE;
 use super::scenario::{CabinObjective, TuningScenario};
 use super::scenario_set::{check_disjoint, default_holdout_seeds, DEFAULT_HOLDOUT_COUNT};
+use super::screening::{confirm, confirmation_runs, ScreeningProblem, ScreeningReport};
 use super::spec::ScenarioSpec;
 use crate::error::{Error, Result};
 use crate::input::design::Design;
 use crate::input::seeds::SeedList;
 use crate::input::truck::TruckSpec;
+use haulride_optim::runner::{evaluation_rows, evaluations_header, write_pareto_csv, ArchiveRow};
 use haulride_optim::runner::{CampaignFiles, Checkpoint, HypervolumeFn};
-use haulride_optim::{hypervolume, ParetoFront, Problem};
+use haulride_optim::{hypervolume, Individual, ParetoFront, Problem};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -53,6 +55,10 @@ pub struct StudyContext {
     /// truck's `[control]` section, stored with the truck.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlTuning>,
+    /// The RK4 step (ms) of the search's evaluations under screening
+    /// ([`super::screening`]); absent: the scenarios' own step.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub screen_step_ms: Option<f64>,
 }
 
 /// Front designs re-run on the held-out roads by default, besides the key
@@ -134,6 +140,9 @@ pub struct TuningStudy {
     /// The controlled problem, when the study tunes controlled struts
     /// (stored in the context); `None`: the passive problem.
     control: Option<Box<ControlledProblem>>,
+    /// The search at a coarser step (stored in the context); `None`: the
+    /// search runs at the scenarios' own step.
+    screen: Option<Box<ScreeningProblem>>,
 }
 
 impl TuningStudy {
@@ -188,6 +197,7 @@ impl TuningStudy {
             holdout_given,
             holdout_front: None,
             control: None,
+            screen: None,
         })
     }
 
@@ -205,10 +215,87 @@ impl TuningStudy {
                 "controlled struts are tuned on the unweighted cabin r.m.s. only (leave --cabin-objective out)",
             ));
         }
+        if self.screen.is_some() {
+            return Err(Error::invalid(
+                "command line",
+                "--control",
+                tuning.kind.name(),
+                "controlled struts are searched at the scenarios' own step (leave --screen-step-ms out)",
+            ));
+        }
         let hw = self.problem.evaluator.truck().control.hardware();
         let problem = ControlledProblem::new(self.problem.evaluator.clone(), tuning, hw)?;
         self.control = Some(Box::new(problem));
         Ok(self)
+    }
+
+    /// The search at `step_ms` (from 1, no screening, to
+    /// [`super::MAX_SCREEN_STEP_MS`]) with the final population confirmed
+    /// at the scenarios' own step ([`TuningStudy::final_front`]); passive
+    /// struts only. Every reported number stays one of the scenarios' step.
+    pub fn with_screening(mut self, step_ms: f64) -> Result<TuningStudy> {
+        super::screening::check_screen_step_ms(step_ms, "command line", "--screen-step-ms")?;
+        if self.control.is_some() {
+            return Err(Error::invalid(
+                "command line",
+                "--screen-step-ms",
+                step_ms,
+                "applies to passive struts only (leave it out with --control)",
+            ));
+        }
+        if step_ms == super::MIN_SCREEN_STEP_MS {
+            self.screen = None;
+            return Ok(self);
+        }
+        // The evaluator at the scenarios' step is used after the search
+        // (confirmation, key points) and for the rare design the coarse
+        // step cannot simulate: it builds each scenario's inputs as it
+        // reaches them, so they are not held during the search beside the
+        // coarse ones.
+        let fine = Evaluator::new(self.problem.evaluator.truck(), self.training_spec())?.streamed();
+        self.screen = Some(Box::new(ScreeningProblem::new(&fine, step_ms)?));
+        self.problem.evaluator = fine;
+        Ok(self)
+    }
+
+    /// The search at a coarser step, if the study screens.
+    pub fn screening(&self) -> Option<&ScreeningProblem> {
+        self.screen.as_deref()
+    }
+
+    /// The front whose numbers are reported, from the final population
+    /// `population` (as the search evaluated it) and its front `front`.
+    /// Without screening they are the search's own (nothing is run or
+    /// written). With screening every design of `population` is run again
+    /// at the scenarios' own step (every scenario, no racing), feasibility
+    /// is decided and the front formed from those runs, and `dir` gets
+    /// `pareto.csv` of that front and `confirmed.csv`, the runs in the
+    /// format of `evaluations.csv` (generation `generation`).
+    pub fn final_front(
+        &self,
+        dir: &Path,
+        population: &[Individual],
+        front: ParetoFront,
+        generation: usize,
+    ) -> Result<(ParetoFront, Option<ScreeningReport>)> {
+        let Some(screen) = self.screening() else {
+            return Ok((front, None));
+        };
+        let confirmed = confirmation_runs(self.evaluator(), population)?;
+        let (front, report) = confirm(population, &confirmed, screen.step_ms(), screen.rescued());
+        let columns = tuning_columns();
+        write_pareto_csv(&dir.join("pareto.csv"), &front, &columns)?;
+        let rows: Vec<ArchiveRow> = confirmed
+            .into_iter()
+            .map(|individual| ArchiveRow {
+                generation,
+                individual,
+            })
+            .collect();
+        let mut text = evaluations_header(&columns);
+        text.push_str(&evaluation_rows(&rows, &columns, FAILED_OBJECTIVE));
+        haulride_io::write_atomic(dir.join("confirmed.csv"), text.as_bytes())?;
+        Ok((front, Some(report)))
     }
 
     /// The controlled problem, if the study tunes controlled struts.
@@ -241,6 +328,10 @@ impl TuningStudy {
         if let Some(c) = &ctx.control {
             study = study.with_control(c.clone())?;
         }
+        if let Some(ms) = ctx.screen_step_ms {
+            super::screening::check_screen_step_ms(ms, "checkpoint", "screen_step_ms")?;
+            study = study.with_screening(ms)?;
+        }
         match ctx.holdout_front {
             Some(n) => {
                 check_holdout_front(n, "checkpoint", "holdout_front")?;
@@ -268,9 +359,10 @@ impl TuningStudy {
 
     /// The problem the optimiser optimises.
     pub fn optimisation_problem(&self) -> &dyn Problem {
-        match &self.control {
-            Some(c) => &**c,
-            None => &self.problem,
+        match (&self.control, &self.screen) {
+            (Some(c), _) => &**c,
+            (None, Some(s)) => &**s,
+            (None, None) => &self.problem,
         }
     }
 
@@ -299,6 +391,7 @@ impl TuningStudy {
             holdout_seeds: self.holdout_given.then(|| self.holdout_seeds.clone()),
             holdout_front: self.holdout_front,
             control: self.control.as_ref().map(|c| c.tuning.clone()),
+            screen_step_ms: self.screen.as_ref().map(|s| s.step_ms()),
         }
     }
 

@@ -15,6 +15,8 @@
 //!   [`controlled`]: the same with controlled struts, the controller's
 //!   parameters tuned with the eight ([`ControlledProblem`]); [`campaign`]:
 //!   the study around it, its checkpoint context and key points;
+//! - [`screening`]: the search at a coarser step, its front confirmed at
+//!   the scenarios' own step;
 //! - [`holdout`], [`keypoints`], [`outputs`]: held-out validation, the key
 //!   points R, E, O, A, B, C and the text outputs.
 
@@ -31,6 +33,7 @@ pub mod outputs;
 pub mod problem;
 pub mod scenario;
 pub mod scenario_set;
+pub mod screening;
 pub mod spec;
 
 pub use aggregate::Aggregate;
@@ -62,5 +65,8 @@ pub use scenario::{CabinObjective, RunCase, TuningScenario};
 pub use scenario_set::{
     check_disjoint, default_holdout_seeds, ScenarioLabel, ScenarioSet, DEFAULT_HOLDOUT_COUNT,
     HOLDOUT_FIRST_SEED, MAX_SCENARIOS,
+};
+pub use screening::{
+    check_screen_step_ms, ScreeningProblem, ScreeningReport, MAX_SCREEN_STEP_MS, MIN_SCREEN_STEP_MS,
 };
 pub use spec::{ScenarioSpec, MAX_MARGIN_MM, SEVERAL_SCENARIOS_MARGIN_MM};
