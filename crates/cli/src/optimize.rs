@@ -15,7 +15,9 @@ use haulride::tuning::{
 use haulride_optim::runner::{
     drive, Campaign, CampaignFiles, Checkpoint, Columns, Ending, Flow, HypervolumeFn, RunSummary,
 };
-use haulride_optim::{by_name, hypervolume, igd, Problem, TestProblem, TEST_PROBLEM_NAMES};
+use haulride_optim::{
+    by_name, hypervolume, igd, PopulationState, Problem, TestProblem, TEST_PROBLEM_NAMES,
+};
 use std::path::{Path, PathBuf};
 
 /// Default population of the suspension problem (the paper's).
@@ -63,6 +65,12 @@ pub struct Args {
     /// it); default: the truck's own struts.
     #[arg(long, value_name = "FILE")]
     passive_keypoints: Option<PathBuf>,
+    /// Search at this RK4 step (ms, from 1 to 2.5; default 1, the
+    /// scenarios' own step): the final population is run again at the
+    /// scenarios' step and every reported number comes from those runs
+    /// (docs/optimiser.md, "Screening at a coarser step").
+    #[arg(long, value_name = "MS", value_parser = crate::options::screen_step_ms)]
+    screen_step_ms: Option<f64>,
     /// Worker threads (default: all cores).
     #[arg(long)]
     threads: Option<usize>,
@@ -145,9 +153,15 @@ impl Target {
             if let Some(tuning) = control_tuning(a, &t)? {
                 study = study.with_control(tuning)?;
             }
+            if let Some(ms) = a.screen_step_ms {
+                study = study.with_screening(ms)?;
+            }
             return Ok(Target::Suspension(Box::new(study)));
         }
-        if let Some((flag, value)) = a.control_option() {
+        if let Some((flag, value)) = a.control_option().or(a
+            .screen_step_ms
+            .map(|v| ("--screen-step-ms", v.to_string())))
+        {
             return Err(CliError::usage(
                 flag,
                 value,
@@ -451,6 +465,13 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     check_resume_control(a, dir, ctx.control.as_ref())?;
     same(
         dir,
+        "--screen-step-ms",
+        a.screen_step_ms,
+        ctx.screen_step_ms
+            .unwrap_or(haulride::tuning::MIN_SCREEN_STEP_MS),
+    )?;
+    same(
+        dir,
         "--road-seed",
         a.scenarios.road_seed,
         ctx.scenario.road_seed,
@@ -611,10 +632,38 @@ pub fn run(a: Args) -> Result<()> {
         std::process::exit(130);
     }
     bar.finish_and_clear();
-    let front = campaign.front();
+    let mut front = campaign.front();
     let mut finish = RunSummary::of(&campaign, &files, threads);
+    let mut screening = None;
+    if let Target::Suspension(study) = &target {
+        if let Some(s) = study.screening() {
+            if !a.quiet {
+                errln!(
+                    "confirming the final population of {} designs at the scenarios' step ({} ms; searched at {} ms)",
+                    campaign.state.population().len(),
+                    study.scenario().dt_s * 1e3,
+                    s.step_ms()
+                );
+            }
+        }
+        let (confirmed, report) = study.final_front(
+            &dir,
+            campaign.state.population(),
+            front,
+            campaign.generation(),
+        )?;
+        front = confirmed;
+        if report.is_some() {
+            finish.front_size = front.len();
+            finish.hypervolume_normalised = study.hypervolume_fn()(&front.objectives());
+        }
+        screening = report;
+    }
     let mut table = String::new();
     let mut written = "pareto.csv, evaluations.csv, history.csv, run.json".to_string();
+    if screening.is_some() {
+        written.push_str(", confirmed.csv");
+    }
     match &target {
         Target::Suspension(study) => {
             if let Some(k) = study.write_key_points(&dir, &front)? {
@@ -649,9 +698,20 @@ pub fn run(a: Args) -> Result<()> {
             finish.igd = igd(&front.objectives(), &reference).ok();
         }
     }
-    haulride_io::write_json(dir.join("run.json"), &finish)?;
+    haulride::tuning::screening::write_run_json(
+        &dir.join("run.json"),
+        &finish,
+        screening.as_ref(),
+    )?;
     if a.json {
-        return print_json(&finish);
+        return match &screening {
+            None => print_json(&finish),
+            Some(r) => {
+                let mut v = serde_json::to_value(&finish).unwrap_or_default();
+                v["screening"] = serde_json::to_value(r).unwrap_or_default();
+                print_json(&v)
+            }
+        };
     }
     if !a.quiet {
         outln!(
@@ -666,6 +726,19 @@ pub fn run(a: Args) -> Result<()> {
             finish.hypervolume_normalised,
             finish.igd.map(|v| format!(", IGD {v:.5}")).unwrap_or_default()
         );
+        if let Some(r) = &screening {
+            outln!(
+                "searched at {} ms, confirmed at the scenarios' step: {} of {} designs changed feasibility, {} left the front and {} joined it; largest relative change of the objectives {:.2e}, {:.2e}, {:.2e}",
+                r.step_ms,
+                r.became_infeasible + r.became_feasible,
+                r.confirmed_designs,
+                r.left_front,
+                r.joined_front,
+                r.max_relative_change[0],
+                r.max_relative_change[1],
+                r.max_relative_change[2]
+            );
+        }
         if !table.is_empty() {
             outln!();
             out!("{table}");

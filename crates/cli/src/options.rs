@@ -26,6 +26,24 @@ pub fn road_class(text: &str) -> Result<Iso8608Class, String> {
     text.parse::<Iso8608Class>().map_err(|e| e.to_string())
 }
 
+/// `--screen-step-ms`: the RK4 step (ms) of the optimisation's search,
+/// from 1 (no screening) to 2.5 (`haulride::tuning::MAX_SCREEN_STEP_MS`).
+pub fn screen_step_ms(text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number of milliseconds"))?;
+    haulride::tuning::check_screen_step_ms(v, "command line", "--screen-step-ms")
+        .map(|()| v)
+        .map_err(|_| {
+            format!(
+                "`{text}` must be from {} ms (no screening) to {} ms",
+                haulride::tuning::MIN_SCREEN_STEP_MS,
+                haulride::tuning::MAX_SCREEN_STEP_MS
+            )
+        })
+}
+
 /// `--cabin-objective`: what objective 1 measures.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CabinChoice {
@@ -77,6 +95,19 @@ mod tests {
         );
         assert!(manoeuvres("jump").is_err());
         assert!(manoeuvres("start,,brake").is_err());
+    }
+
+    #[test]
+    fn screen_steps() {
+        assert_eq!(screen_step_ms("2").unwrap(), 2.0);
+        assert_eq!(screen_step_ms(" 2.5").unwrap(), 2.5);
+        for bad in ["0.5", "3", "5", "nan", "fast"] {
+            let e = screen_step_ms(bad).unwrap_err();
+            assert!(e.contains(bad), "{e}");
+        }
+        assert!(screen_step_ms("3")
+            .unwrap_err()
+            .contains("from 1 ms (no screening) to 2.5 ms"));
     }
 
     #[test]

@@ -44,6 +44,12 @@ pub struct Args {
     /// three-axis vector sum at the seat).
     #[arg(long, value_enum)]
     cabin_objective: Option<CabinChoice>,
+    /// Search at this RK4 step (ms, from 1 to 2.5; default 1, the
+    /// scenarios' own step); the final population is confirmed at the
+    /// scenarios' step, which every reported number comes from (as
+    /// `optimize --screen-step-ms`).
+    #[arg(long, value_name = "MS", value_parser = crate::options::screen_step_ms)]
+    screen_step_ms: Option<f64>,
     /// Also write PNG copies of the figures.
     #[arg(long)]
     png: bool,
@@ -201,6 +207,14 @@ fn check_start_options(a: &Args, start: &haulride::paper::pipeline::StudyStart) 
         a.cabin_objective.map(|c| CabinObjective::from(c).name()),
         start.cabin_objective.name(),
     )?;
+    same(
+        &dir,
+        "--screen-step-ms",
+        a.screen_step_ms,
+        start
+            .screen_step_ms
+            .unwrap_or(haulride::tuning::MIN_SCREEN_STEP_MS),
+    )?;
     if a.robust && start.robust.is_none() {
         same(
             &dir,
@@ -243,6 +257,13 @@ fn check_resume_options(a: &Args, cp: &Checkpoint) -> Result<()> {
         "--cabin-objective",
         a.cabin_objective.map(|c| CabinObjective::from(c).name()),
         ctx.scenario.cabin_objective.name(),
+    )?;
+    same(
+        &dir,
+        "--screen-step-ms",
+        a.screen_step_ms,
+        ctx.screen_step_ms
+            .unwrap_or(haulride::tuning::MIN_SCREEN_STEP_MS),
     )?;
     if a.robust {
         let stored_robust = ctx.robust.as_ref().map(|r| &r.set);
@@ -302,6 +323,7 @@ pub fn run(a: Args) -> Result<()> {
     }
     settings.holdout_seeds = a.holdout.seeds()?;
     settings.holdout_front = a.holdout.holdout_front;
+    settings.screen_step_ms = a.screen_step_ms;
     settings.resume = a.resume;
     let mut done_gens = 0;
     let checkpoint_file = a.out.join("optimize").join("checkpoint.json");
