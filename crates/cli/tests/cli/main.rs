@@ -16,6 +16,7 @@ mod reliability;
 mod resume;
 mod road_files;
 mod robust;
+mod screening;
 mod spine;
 mod study;
 mod wbv;

@@ -4,3 +4,4 @@
 
 mod problem;
 mod robust;
+mod screening;
