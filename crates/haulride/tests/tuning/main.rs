@@ -4,4 +4,5 @@
 
 mod problem;
 mod robust;
+mod screening;
 mod seat;
