@@ -37,6 +37,13 @@ pub struct Args {
     /// margin (docs/scenarios.md); the report compares it with the held-out roads.
     #[arg(long)]
     robust: bool,
+    /// Also optimise semi-active and active struts on the robust study's
+    /// training roads with the same budget and seed (the passive O the
+    /// tyre-contact reference), and compare the three O's on the held-out
+    /// roads and in the exposure map (docs/control.md Section 7). Implies
+    /// --robust; with --quick the training roads are 1-2.
+    #[arg(long)]
+    control: bool,
     #[command(flatten)]
     holdout: HoldoutArgs,
     /// Objective 1: `unweighted` RMS at the cabin CG (the paper's),
@@ -77,6 +84,8 @@ struct Bar {
     stop_at: Option<StopAt>,
     /// Print `study stage: LABEL` lines (standard error is not a terminal).
     lines: bool,
+    /// The stage entered last.
+    last: Option<Stage>,
 }
 
 /// Where `--stop-at` stops a study as an interrupt there would: a stop is
@@ -88,6 +97,10 @@ enum StopAt {
     Validation,
     /// The optimisation's first generation.
     Optimisation,
+    /// The semi-active optimisation's first generation (`--control`).
+    SemiActive,
+    /// The active optimisation's first generation (`--control`).
+    Active,
     /// After the last generation, in the held-out validation.
     Holdout,
     /// The R and O runs.
@@ -96,6 +109,8 @@ enum StopAt {
     Exposure,
     /// The road and speed limits of a shift (`advise`).
     Advise,
+    /// The controlled comparison (`--control`).
+    Comparison,
     /// The figures and report.
     Report,
 }
@@ -107,10 +122,13 @@ impl StopAt {
         match self {
             StopAt::Validation => Some(Stage::Validation),
             StopAt::Optimisation => Some(Stage::Optimisation),
+            StopAt::SemiActive => Some(Stage::SemiActiveOptimisation),
+            StopAt::Active => Some(Stage::ActiveOptimisation),
             StopAt::Holdout => None,
             StopAt::Designs => Some(Stage::Designs),
             StopAt::Exposure => Some(Stage::Exposure),
             StopAt::Advise => Some(Stage::Advise),
+            StopAt::Comparison => Some(Stage::Comparison),
             StopAt::Report => Some(Stage::Report),
         }
     }
@@ -118,11 +136,15 @@ impl StopAt {
 
 impl StudyObserver for Bar {
     fn stage(&mut self, stage: Stage) {
+        self.last = Some(stage);
         if self.lines {
             errln!("study stage: {}", stage.label());
         }
         if self.stop_at.and_then(StopAt::stage) == Some(stage) {
-            if stage == Stage::Optimisation {
+            if matches!(
+                stage,
+                Stage::Optimisation | Stage::SemiActiveOptimisation | Stage::ActiveOptimisation
+            ) {
                 // As Ctrl-C: the first generation is finished and
                 // checkpointed.
                 crate::common::request_interrupt();
@@ -133,7 +155,11 @@ impl StudyObserver for Bar {
         // The stage before is done (the generations count themselves).
         if matches!(
             stage,
-            Stage::Optimisation | Stage::Exposure | Stage::Advise | Stage::Report
+            Stage::Optimisation
+                | Stage::Exposure
+                | Stage::Advise
+                | Stage::Comparison
+                | Stage::Report
         ) {
             self.bar.inc(1);
         }
@@ -201,6 +227,14 @@ fn check_start_options(a: &Args, start: &haulride::paper::pipeline::StudyStart) 
         a.cabin_objective.map(|c| CabinObjective::from(c).name()),
         start.cabin_objective.name(),
     )?;
+    if a.control && !start.control {
+        same(
+            &dir,
+            "--control",
+            Some("the controlled study".to_string()),
+            "a study without --control".to_string(),
+        )?;
+    }
     if a.robust && start.robust.is_none() {
         same(
             &dir,
@@ -244,7 +278,18 @@ fn check_resume_options(a: &Args, cp: &Checkpoint) -> Result<()> {
         a.cabin_objective.map(|c| CabinObjective::from(c).name()),
         ctx.scenario.cabin_objective.name(),
     )?;
-    if a.robust {
+    if a.control {
+        let started = haulride::paper::pipeline::StudyStart::read(&a.out)?;
+        if !started.is_some_and(|s| s.control) {
+            same(
+                &dir,
+                "--control",
+                Some("the controlled study".to_string()),
+                "a study without --control".to_string(),
+            )?;
+        }
+    }
+    if a.robust && !a.control {
         let stored_robust = ctx.robust.as_ref().map(|r| &r.set);
         let wanted = haulride::paper::pipeline::robust_study_spec();
         same(
@@ -269,9 +314,36 @@ fn check_resume_options(a: &Args, cp: &Checkpoint) -> Result<()> {
     Ok(())
 }
 
+/// The combinations `--control` refuses: a cabin objective other than the
+/// unweighted r.m.s. (the controlled struts are tuned on that one) and a
+/// single-road `--road-seed` (the controlled study trains on roads 1-8).
+fn check_control_options(a: &Args) -> Result<()> {
+    if let Some(c) = a.cabin_objective {
+        let c = CabinObjective::from(c);
+        if c != CabinObjective::Unweighted {
+            return Err(crate::error::CliError::usage(
+                "--cabin-objective",
+                c.name(),
+                "applies to a study without --control only: the controlled struts are tuned on                  the unweighted cabin r.m.s. (leave --cabin-objective out)",
+            ));
+        }
+    }
+    if let Some(seed) = a.road_seed {
+        return Err(crate::error::CliError::usage(
+            "--road-seed",
+            seed,
+            "applies to the single-road study only: --control trains on the robust study's              roads (1-8, or 1-2 with --quick)",
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(a: Args) -> Result<()> {
     crate::common::set_threads(a.threads)?;
     a.budget.check()?;
+    if a.control {
+        check_control_options(&a)?;
+    }
     a.holdout.check_budget(a.yes, a.quiet)?;
     // The folder is claimed (locked, checked writable, emptied or kept)
     // before anything is computed; Ctrl-C and SIGTERM are handled from here
@@ -299,6 +371,32 @@ pub fn run(a: Args) -> Result<()> {
     settings.cabin_objective = a.cabin_objective.unwrap_or(CabinChoice::Unweighted).into();
     if a.robust {
         settings.robust = Some(haulride::paper::pipeline::robust_study_spec());
+    }
+    if a.control {
+        let spec = haulride::paper::pipeline::control_study_spec(a.quick);
+        if !a.resume {
+            let training_runs = spec.set.scenarios().len() * 2;
+            let holdout = a
+                .holdout
+                .seeds()?
+                .map_or(haulride::tuning::DEFAULT_HOLDOUT_COUNT, |s| {
+                    s.to_vec().len()
+                });
+            crate::budget::check(
+                &haulride::budget::control_study(
+                    settings.pop,
+                    settings.gens,
+                    training_runs,
+                    holdout,
+                ),
+                "--control",
+                "on",
+                a.yes,
+                a.quiet,
+            )?;
+        }
+        settings.robust = Some(spec);
+        settings.control = true;
     }
     settings.holdout_seeds = a.holdout.seeds()?;
     settings.holdout_front = a.holdout.holdout_front;
@@ -378,7 +476,14 @@ pub fn run(a: Args) -> Result<()> {
     }
     // Validation, the generations, R and O, the exposure map, the road and
     // speed limits, the report.
-    let bar = ProgressBar::new(settings.gens as u64 + 5);
+    let controlled = settings.control
+        || (a.resume
+            && haulride::paper::pipeline::StudyStart::read(&a.out)?.is_some_and(|s| s.control));
+    let bar = if controlled {
+        ProgressBar::new(3 * settings.gens as u64 + 6)
+    } else {
+        ProgressBar::new(settings.gens as u64 + 5)
+    };
     if a.quiet {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
@@ -393,6 +498,7 @@ pub fn run(a: Args) -> Result<()> {
         bar,
         stop_at: a.stop_at,
         lines: !a.quiet && !std::io::stderr().is_terminal(),
+        last: None,
     };
     let outcome = match run_study(&settings, &mut observer) {
         Ok(outcome) => outcome,
@@ -414,8 +520,22 @@ pub fn run(a: Args) -> Result<()> {
     };
     let Some(outcome) = outcome else {
         observer.bar.abandon();
+        let (what, folder) = match observer.last {
+            Some(Stage::SemiActiveOptimisation) => (
+                "the semi-active optimisation",
+                haulride::paper::data::files::SEMI_ACTIVE_DIR,
+            ),
+            Some(Stage::ActiveOptimisation) => (
+                "the active optimisation",
+                haulride::paper::data::files::ACTIVE_DIR,
+            ),
+            _ => (
+                "the optimisation",
+                haulride::paper::data::files::OPTIMIZE_DIR,
+            ),
+        };
         errln!(
-            "stopped during the optimisation; the checkpoint is in {}/optimize; continue with\n  haulride study --resume --out {}",
+            "stopped during {what}; the checkpoint is in {}/{folder}; continue with\n  haulride study --resume --out {}",
             a.out.display(),
             a.out.display()
         );

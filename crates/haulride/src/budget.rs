@@ -118,6 +118,26 @@ pub fn optimisation(pop: usize, gens: usize, training_runs: usize) -> Estimate {
     Estimate::runs("the optimisation", runs, PAPER_RUN_S).holding(training_runs as f64)
 }
 
+/// `study --control`: the passive, semi-active and active optimisations
+/// of `pop` x `gens` designs on `training_runs` scenario runs each (the
+/// same training set), and the three O's compared on `holdout_roads`
+/// held-out roads (the paper's two runs on each).
+pub fn control_study(
+    pop: usize,
+    gens: usize,
+    training_runs: usize,
+    holdout_roads: usize,
+) -> Estimate {
+    let one = optimisation(pop, gens, training_runs);
+    let runs = 3.0 * one.runs + 3.0 * 2.0 * holdout_roads as f64;
+    Estimate {
+        what: "the controlled study",
+        runs,
+        simulated_s: runs * PAPER_RUN_S,
+        memory_bytes: one.memory_bytes,
+    }
+}
+
 /// The held-out validation on `roads` roads of the five key points and
 /// `front` re-run front designs: each runs the paper's two load cases on
 /// every road; the roads are run a batch of `threads` at a time, so only

@@ -7,6 +7,7 @@ mod calibrate;
 mod commands;
 mod common;
 mod control;
+mod control_study;
 mod exposure;
 mod interrupts;
 mod misuse;

@@ -17,7 +17,7 @@ fn json(p: &Path) -> serde_json::Value {
 
 /// The text content of every `<text>` element of an SVG, unescaped and
 /// trimmed.
-fn texts(svg: &str) -> Vec<String> {
+pub(crate) fn texts(svg: &str) -> Vec<String> {
     let mut out = Vec::new();
     let mut rest = svg;
     while let Some(i) = rest.find("<text") {
@@ -40,7 +40,7 @@ fn texts(svg: &str) -> Vec<String> {
 
 /// The body rows of the report table whose caption contains `caption`,
 /// cell texts only.
-fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
+pub(crate) fn table_rows(html: &str, caption: &str) -> Vec<Vec<String>> {
     let tables: Vec<&str> = html.split("<table id=").skip(1).collect();
     let table = tables
         .iter()
@@ -260,6 +260,12 @@ fn quick_study_end_to_end_and_report_rebuild() {
     assert_eq!(html.matches("<script").count(), 2);
     explorer_holds_the_front(&html, &dir);
     assert!(html.contains("haulride version") && html.contains("Wall time"));
+    // A study without --control reports as it always has: no controlled
+    // section, stages or files.
+    assert!(!html.contains("Controlled struts"), "no controlled section");
+    for d in ["control", "optimize-semi-active", "optimize-active"] {
+        assert!(!dir.join(d).exists(), "{d}/ without --control");
+    }
 
     // Table 4: every cell of ours equals keypoints.json as formatted.
     let k = json(&dir.join("optimize/keypoints.json"));

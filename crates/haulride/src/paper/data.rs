@@ -49,6 +49,19 @@ pub mod files {
     /// ([`crate::paper::pipeline::StudyStart`]): what `--resume` continues
     /// from when the study stopped before its first checkpoint.
     pub const START: &str = "optimize/start.json";
+    /// The semi-active optimisation's directory of `study --control` (the
+    /// outputs of `haulride optimize --control semi-active`).
+    pub const SEMI_ACTIVE_DIR: &str = "optimize-semi-active";
+    /// The active optimisation's directory of `study --control`.
+    pub const ACTIVE_DIR: &str = "optimize-active";
+    /// The controlled comparison's directory of `study --control`.
+    pub const CONTROL_DIR: &str = "control";
+    /// Passive, semi-active and active O compared, under [`CONTROL_DIR`]
+    /// ([`crate::paper::control_stages::ControlComparison`]).
+    pub const COMPARISON_JSON: &str = "comparison.json";
+    /// The exposure map of the three O's under [`CONTROL_DIR`]
+    /// ([`crate::exposure::SweepReport`]).
+    pub const CONTROL_SWEEP_JSON: &str = "sweep.json";
     /// The figures' directory.
     pub const FIGURES_DIR: &str = "figures";
     /// The report.
@@ -70,6 +83,13 @@ pub struct StageTimes {
     /// The road and speed limits (absent in studies made before them: 0).
     #[serde(default)]
     pub advise_s: f64,
+    /// The semi-active and active optimisations of `study --control` (0
+    /// without them).
+    #[serde(default)]
+    pub control_optimisation_s: f64,
+    /// The controlled comparison of `study --control` (0 without it).
+    #[serde(default)]
+    pub comparison_s: f64,
     /// All of them.
     pub total_s: f64,
 }
@@ -112,6 +132,13 @@ pub struct StudyMeta {
     /// Why the road and speed limits could not be found, if they could not.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub advise_error: Option<String>,
+    /// The study also optimised and compared controlled struts
+    /// (`study --control`).
+    #[serde(default)]
+    pub control: bool,
+    /// Why the controlled comparison could not be made, if it could not.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comparison_error: Option<String>,
     /// FNV-1a 64 digest of every result file the study wrote, by its path
     /// in the study's folder (`/`-separated): a report is built only from
     /// these files as they were written ([`RESULT_FILES`]).
@@ -122,7 +149,7 @@ pub struct StudyMeta {
 /// The result files of a study that its report reads, by their path in
 /// the study's folder; `keypoints.json`, the exposure map's files and
 /// `advise.json` are there when the study made them.
-pub const RESULT_FILES: [&str; 15] = [
+pub const RESULT_FILES: [&str; 25] = [
     "validation.json",
     "validation_series.json",
     "road_psd.json",
@@ -138,6 +165,16 @@ pub const RESULT_FILES: [&str; 15] = [
     "exposure/sweep.json",
     "exposure/sweep.csv",
     "exposure/advise.json",
+    "optimize-semi-active/pareto.csv",
+    "optimize-semi-active/evaluations.csv",
+    "optimize-semi-active/run.json",
+    "optimize-semi-active/keypoints.json",
+    "optimize-active/pareto.csv",
+    "optimize-active/evaluations.csv",
+    "optimize-active/run.json",
+    "optimize-active/keypoints.json",
+    "control/comparison.json",
+    "control/sweep.json",
 ];
 
 /// The digests of the [`RESULT_FILES`] present in `dir`.
@@ -397,6 +434,11 @@ pub struct StudyData {
     /// The road and speed limits (`exposure/advise.json`; absent in
     /// studies made before them).
     pub advise: Option<crate::exposure::advise::AdviseReport>,
+    /// Passive, semi-active and active O compared
+    /// (`control/comparison.json`; a study with `--control` only).
+    pub control: Option<crate::paper::control_stages::ControlComparison>,
+    /// The exposure map of the three O's (`control/sweep.json`).
+    pub control_sweep: Option<crate::exposure::SweepReport>,
 }
 
 /// Writes `value` as compact JSON (for the long time histories; the

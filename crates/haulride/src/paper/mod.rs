@@ -29,11 +29,18 @@
 //! struts.json             strut characteristics of R and O
 //! wbv.json                whole-body vibration of R and O
 //! exposure/               sweep.json, sweep.csv: the default exposure map of R and O
+//! optimize-semi-active/   with --control: the semi-active optimisation (as optimize/)
+//! optimize-active/        with --control: the active optimisation (as optimize/)
+//! control/                with --control: comparison.json (passive, semi-active and
+//!                         active O on the held-out roads, exposure answer, active
+//!                         front, controller signals), sweep.json (their exposure map)
 //! figures/*.svg (.png)    the figures
 //! report.html             the report
 //! ```
 
 pub mod advise_section;
+pub mod control_section;
+pub mod control_stages;
 pub mod data;
 pub mod explorer;
 pub mod figures;

@@ -11,15 +11,19 @@
 //! done kept and nothing of the stopped one written. A stage added to the
 //! chain gets this by being entered the same way.
 
+use super::control_stages::{run_comparison, ComparisonDesign, ComparisonInputs};
 use super::data::{files, StageTimes, StudyData, StudyMeta};
 use super::report::{build_report, ReportFiles};
 use super::stages::{run_advise, run_designs, run_exposure, run_validation};
+use crate::control::design::ControlDesign;
 use crate::error::{Error, Result};
 use crate::input::design::Design;
 use crate::input::seeds::SeedList;
 use crate::input::truck::TruckSpec;
+use crate::tuning::controlled::DEFAULT_MAX_POWER_KW;
 use crate::tuning::{
-    Aggregate, CabinObjective, ScenarioSet, ScenarioSpec, StudyContext, TuningScenario, TuningStudy,
+    Aggregate, CabinObjective, ControlKind, ControlTuning, ScenarioSet, ScenarioSpec, StudyContext,
+    TuningScenario, TuningStudy,
 };
 use haulride_io::write_json;
 use haulride_optim::runner::{
@@ -71,6 +75,10 @@ pub struct StudySettings {
     /// What objective 1 measures (the paper's: [`CabinObjective::Unweighted`]),
     /// of the single road and of every scenario of a robust study.
     pub cabin_objective: CabinObjective,
+    /// Also optimise semi-active and active struts on the training set and
+    /// compare the three O's ([`control_study_spec`]; docs/control.md
+    /// Section 7).
+    pub control: bool,
 }
 
 /// The settings a study started with, as `optimize/start.json` keeps them
@@ -105,6 +113,9 @@ pub struct StudyStart {
     pub holdout_front: Option<usize>,
     /// [`StudySettings::cabin_objective`].
     pub cabin_objective: CabinObjective,
+    /// [`StudySettings::control`].
+    #[serde(default)]
+    pub control: bool,
 }
 
 impl StudyStart {
@@ -124,6 +135,7 @@ impl StudyStart {
             holdout_seeds: s.holdout_seeds.clone(),
             holdout_front: s.holdout_front,
             cabin_objective: s.cabin_objective,
+            control: s.control,
         }
     }
 
@@ -158,6 +170,7 @@ impl StudyStart {
             holdout_seeds: self.holdout_seeds.clone(),
             holdout_front: self.holdout_front,
             cabin_objective: self.cabin_objective,
+            control: self.control,
         })
     }
 }
@@ -173,6 +186,22 @@ pub const ROBUST_STUDY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
 pub fn robust_study_spec() -> ScenarioSpec {
     let seeds = SeedList::new(ROBUST_STUDY_SEEDS.collect(), "study --robust", "seeds")
         .expect("seeds 1-8 are a seed list");
+    ScenarioSpec::new(ScenarioSet::paper(seeds), Aggregate::Mean, None, true)
+}
+
+/// Training roads of `study --quick --control`: seeds 1-2, so that the
+/// three optimisations of a first look stay short.
+pub const QUICK_CONTROL_SEEDS: std::ops::RangeInclusive<u64> = 1..=2;
+
+/// The training set of `study --control`: the robust study's
+/// ([`robust_study_spec`]), with the quick budget on roads 1-2 alone
+/// ([`QUICK_CONTROL_SEEDS`]).
+pub fn control_study_spec(quick: bool) -> ScenarioSpec {
+    if !quick {
+        return robust_study_spec();
+    }
+    let seeds = SeedList::new(QUICK_CONTROL_SEEDS.collect(), "study --control", "seeds")
+        .expect("seeds 1-2 are a seed list");
     ScenarioSpec::new(ScenarioSet::paper(seeds), Aggregate::Mean, None, true)
 }
 
@@ -196,6 +225,7 @@ impl StudySettings {
             holdout_seeds: None,
             holdout_front: None,
             cabin_objective: CabinObjective::Unweighted,
+            control: false,
         }
     }
 }
@@ -207,6 +237,10 @@ pub enum Stage {
     Validation,
     /// NSGA-II over the eight strut parameters.
     Optimisation,
+    /// The semi-active struts' optimisation on the same training roads.
+    SemiActiveOptimisation,
+    /// The active struts' optimisation on the same training roads.
+    ActiveOptimisation,
     /// R and O through the scenario, strut characteristics, WBV.
     Designs,
     /// The exposure map: the default sweep of R and O.
@@ -214,6 +248,9 @@ pub enum Stage {
     /// What keeps a shift within the limit: road and speed limits of R
     /// and O.
     Advise,
+    /// Passive, semi-active and active O on the held-out roads, and their
+    /// exposure.
+    Comparison,
     /// Figures and report.
     Report,
 }
@@ -224,9 +261,12 @@ impl Stage {
         match self {
             Stage::Validation => "validation (Table 3)",
             Stage::Optimisation => "optimisation",
+            Stage::SemiActiveOptimisation => "semi-active optimisation",
+            Stage::ActiveOptimisation => "active optimisation",
             Stage::Designs => "R and O runs",
             Stage::Exposure => "exposure map (road class x speed x load)",
             Stage::Advise => "road and speed limits of a shift",
+            Stage::Comparison => "passive, semi-active and active O compared",
             Stage::Report => "figures and report",
         }
     }
@@ -369,6 +409,15 @@ pub fn run_study(
         ),
     };
     let truck = &truck;
+    // A controlled study resumed keeps the choice it was started with.
+    let control =
+        settings.control || (settings.resume && StudyStart::read(dir)?.is_some_and(|s| s.control));
+    let controlled_inputs = (
+        scenario.clone(),
+        robust.clone(),
+        holdout_seeds.clone(),
+        holdout_front,
+    );
     // A directory that held an earlier study must not mix old and new
     // results: study.json marks a complete study and is written last.
     remove_if_present(&dir.join(files::META))?;
@@ -376,6 +425,12 @@ pub fn run_study(
     remove_if_present(&opt_dir.join("keypoints.md"))?;
     remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON))?;
     remove_if_present(&dir.join(files::EXPOSURE_DIR).join(files::ADVISE_JSON))?;
+    remove_if_present(&dir.join(files::CONTROL_DIR).join(files::COMPARISON_JSON))?;
+    remove_if_present(&dir.join(files::CONTROL_DIR).join(files::CONTROL_SWEEP_JSON))?;
+    for d in [files::SEMI_ACTIVE_DIR, files::ACTIVE_DIR] {
+        remove_if_present(&dir.join(d).join("keypoints.json"))?;
+        remove_if_present(&dir.join(d).join("keypoints.md"))?;
+    }
 
     let mut stages = Stages::new(observer);
     stages.enter(Stage::Validation)?;
@@ -422,6 +477,47 @@ pub fn run_study(
     // The campaign's own wall time, earlier sessions of a resumed run included.
     let optimisation_s = summary.wall_s;
 
+    // The controlled struts: the same training roads, budget and seed,
+    // the passive O as the tyre-contact reference.
+    let mut controlled = vec![];
+    let mut control_optimisation_s = 0.0;
+    if control {
+        let reference = match &key_points {
+            Some(k) => (
+                k.points.o.x,
+                format!(
+                    "point O of the study's passive run ({}/keypoints.json)",
+                    files::OPTIMIZE_DIR
+                ),
+            ),
+            None => (
+                Design::of_truck(truck),
+                "R, the truck's own struts (the passive run found no feasible design)".to_string(),
+            ),
+        };
+        for (kind, stage) in [
+            (ControlKind::SemiActive, Stage::SemiActiveOptimisation),
+            (ControlKind::Active, Stage::ActiveOptimisation),
+        ] {
+            stages.enter(stage)?;
+            let run = ControlledRun {
+                kind,
+                truck,
+                inputs: &controlled_inputs,
+                reference: reference.clone(),
+                campaign: &campaign.settings,
+                dir: &dir.join(controlled_dir(kind)),
+            };
+            match run_controlled(&run, &mut stages)? {
+                None => return Ok(None),
+                Some((o, wall_s)) => {
+                    control_optimisation_s += wall_s;
+                    controlled.push(o);
+                }
+            }
+        }
+    }
+
     stages.enter(Stage::Designs)?;
     let t = Instant::now();
     let evaluator = study.evaluator();
@@ -466,6 +562,37 @@ pub fn run_study(
     };
     let advise_s = t.elapsed().as_secs_f64();
 
+    let mut comparison_s = 0.0;
+    let mut comparison_error = None;
+    if control {
+        stages.enter(Stage::Comparison)?;
+        let t = Instant::now();
+        let mut designs = vec![];
+        if let Some(k) = &key_points {
+            designs.push(ComparisonDesign {
+                name: "passive O".into(),
+                x: k.points.o.x,
+                control: ControlDesign::Passive,
+            });
+        }
+        designs.extend(controlled.iter().flatten().cloned());
+        let inputs = ComparisonInputs {
+            truck,
+            truck_label: &truck_label,
+            holdout: study.training_spec().holdout(study.holdout_seeds.clone()),
+            designs,
+            active_dir: &dir.join(files::ACTIVE_DIR),
+            max_power_kw: Some(DEFAULT_MAX_POWER_KW),
+            quick,
+        };
+        comparison_error = match run_comparison(&inputs, dir) {
+            Ok(_) => None,
+            Err(e @ Error::Interrupted(_)) => return Err(e),
+            Err(e) => Some(e.to_string()),
+        };
+        comparison_s = t.elapsed().as_secs_f64();
+    }
+
     let meta = StudyMeta {
         haulride_version: env!("CARGO_PKG_VERSION").to_string(),
         truck: truck.name.clone(),
@@ -490,10 +617,20 @@ pub fn run_study(
             designs_s,
             exposure_s,
             advise_s,
-            total_s: validation_s + optimisation_s + designs_s + exposure_s + advise_s,
+            control_optimisation_s,
+            comparison_s,
+            total_s: validation_s
+                + optimisation_s
+                + control_optimisation_s
+                + designs_s
+                + exposure_s
+                + advise_s
+                + comparison_s,
         },
         exposure_error,
         advise_error,
+        control,
+        comparison_error,
         result_digests: super::data::result_digests(dir)?,
     };
     write_json(dir.join(files::META), &meta)?;
@@ -507,6 +644,102 @@ pub fn run_study(
     // other stage does (the report is rebuilt by `--resume`).
     stages.check()?;
     Ok(Some(StudyOutcome { data, files }))
+}
+
+/// The folder of a controlled optimisation under the study's.
+pub fn controlled_dir(kind: ControlKind) -> &'static str {
+    match kind {
+        ControlKind::SemiActive => files::SEMI_ACTIVE_DIR,
+        ControlKind::Active => files::ACTIVE_DIR,
+    }
+}
+
+/// The training inputs of the passive study: scenario, training set,
+/// held-out seeds and front designs re-run on them.
+type TrainingInputs = (
+    TuningScenario,
+    Option<ScenarioSpec>,
+    Option<SeedList>,
+    Option<usize>,
+);
+
+/// One controlled optimisation of a study.
+struct ControlledRun<'a> {
+    kind: ControlKind,
+    truck: &'a TruckSpec,
+    inputs: &'a TrainingInputs,
+    /// The tyre-contact reference and where it comes from.
+    reference: (Design, String),
+    /// The passive campaign's budget, seed and algorithm.
+    campaign: &'a CampaignSettings,
+    dir: &'a Path,
+}
+
+/// Runs (or continues from its checkpoint) one controlled optimisation
+/// into its folder, as `haulride optimize --control KIND --passive-keypoints
+/// optimize/keypoints.json` with the study's training set, budget and seed
+/// writes it; its O (`None` without a feasible design) and the campaign's
+/// wall time, or `None` when the observer stopped it.
+fn run_controlled(
+    run: &ControlledRun,
+    stages: &mut Stages,
+) -> Result<Option<(Option<ComparisonDesign>, f64)>> {
+    let checkpoint_file = run.dir.join("checkpoint.json");
+    let (study, checkpoint) = if checkpoint_file.exists() {
+        let cp = Checkpoint::read(&checkpoint_file)?;
+        let study = TuningStudy::from_checkpoint(&cp, &checkpoint_file.display().to_string())?;
+        (study, Some(cp))
+    } else {
+        std::fs::create_dir_all(run.dir).map_err(|e| Error::io(run.dir, e))?;
+        let (scenario, robust, holdout_seeds, holdout_front) = run.inputs;
+        let mut study = TuningStudy::with_scenarios(
+            run.truck,
+            scenario,
+            robust.clone(),
+            holdout_seeds.clone(),
+        )?;
+        if let Some(n) = holdout_front {
+            study = study.with_holdout_front(*n)?;
+        }
+        let tuning = ControlTuning {
+            kind: run.kind,
+            max_power_kw: (run.kind == ControlKind::Active).then_some(DEFAULT_MAX_POWER_KW),
+            power_objective: false,
+            liftoff_reference: run.reference.0,
+            liftoff_reference_source: run.reference.1.clone(),
+        };
+        (study.with_control(tuning)?, None)
+    };
+    let problem = study.optimisation_problem();
+    let mut campaign = match checkpoint {
+        Some(cp) => Campaign::resume(problem, cp, study.hypervolume_fn())?,
+        None => Campaign::start(problem, run.campaign.clone(), study.hypervolume_fn())?,
+    };
+    let campaign_files = study.campaign_files(run.dir);
+    let mut on_generation = |row: &HistoryRow, gens: usize| stages.observer.generation(row, gens);
+    if drive(&mut campaign, &campaign_files, &mut on_generation)? == Ending::Stopped {
+        return Ok(None);
+    }
+    let mut summary = RunSummary::of(&campaign, &campaign_files, rayon::current_num_threads());
+    let key_points = study.write_key_points(run.dir, &campaign.front())?;
+    summary.keypoints = key_points.as_ref().map(|k| k.json.clone());
+    write_json(run.dir.join("run.json"), &summary)?;
+    let o = match &key_points {
+        None => None,
+        Some(k) => {
+            let control: ControlDesign = serde_json::from_value(k.json["O"]["control"].clone())
+                .map_err(|e| Error::Parse {
+                    file: run.dir.join("keypoints.json").display().to_string(),
+                    message: format!("point O's control block: {e}"),
+                })?;
+            Some(ComparisonDesign {
+                name: format!("{} O", run.kind.name()),
+                x: k.points.o.x,
+                control,
+            })
+        }
+    };
+    Ok(Some((o, summary.wall_s)))
 }
 
 fn remove_if_present(path: &Path) -> Result<()> {

@@ -180,6 +180,51 @@ pub fn figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
             caption,
         });
     }
+    out.extend(control_figures(data)?);
+    Ok(out)
+}
+
+/// The figures of the controlled comparison (a study with `--control`).
+fn control_figures(data: &StudyData) -> Result<Vec<StudyFigure>> {
+    use super::control_section as cs;
+    let mut out = vec![];
+    let Some(c) = &data.control else {
+        return Ok(out);
+    };
+    if let Some(svg) = cs::front_figure(c)? {
+        out.push(StudyFigure {
+            stem: cs::FRONT_STEM,
+            svg,
+            caption: format!(
+                "The active run's non-dominated feasible designs in cabin acceleration and mean                  pump power on the training roads (every design within the {} kW limit): how                  much cabin acceleration each further kW buys, and where O sits.",
+                c.max_power_kw.map_or("-".into(), |p| format!("{p:.0}"))
+            ),
+        });
+    }
+    if let Some(svg) = cs::signals_figure(c)? {
+        out.push(StudyFigure {
+            stem: cs::SIGNALS_STEM,
+            svg,
+            caption: format!(
+                "{:.0} s of the controlled O's signals from {:.0} s into a held-out run ({}):                  the stroke rate the controller measures, the valve area (semi-active) or pump                  flow (active) it sets, and the one against the other: a valve that opens with                  the stroke rate's sign changes is the skyhook law at work.",
+                super::control_stages::TRACE_LENGTH_S,
+                super::control_stages::TRACE_START_S,
+                c.signals.first().map_or(String::new(), |s| s.run.clone())
+            ),
+        });
+    }
+    if let Some(svg) = cs::maps_figure(data)? {
+        let x = data.control_sweep.as_ref();
+        out.push(StudyFigure {
+            stem: cs::MAPS_STEM,
+            svg,
+            caption: format!(
+                "Exposure maps of passive, semi-active and active O side by side: daily hours                  before the ISO 2631-1 caution zone's lower bound by road class and speed, one                  panel per design and load ({} road seeds of {:.0} s per cell).",
+                x.map_or(0, |x| x.seeds.len()),
+                x.map_or(0.0, |x| x.duration_s)
+            ),
+        });
+    }
     Ok(out)
 }
 
@@ -413,6 +458,16 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         .map(|f| (f.svg.as_str(), f.caption.as_str()));
     super::advise_section::section(s, data, advise)?;
 
+    if m.control {
+        let s = r.section("Controlled struts: what they buy");
+        let control: Vec<(&str, &str, &str)> = figs
+            .iter()
+            .filter(|f| super::control_section::CONTROL_FIGURE_STEMS.contains(&f.stem))
+            .map(|f| (f.stem, f.svg.as_str(), f.caption.as_str()))
+            .collect();
+        super::control_section::section(s, data, &control)?;
+    }
+
     let s = r.section("Files");
     s.paragraph("Everything above is rebuilt from these files by `haulride report --from DIR`:");
     s.list(&[
@@ -447,6 +502,18 @@ pub fn report_html(data: &StudyData, figs: &[StudyFigure]) -> Result<String> {
         ),
         format!("{}/: the figures as SVG", files::FIGURES_DIR),
     ]);
+    if m.control {
+        s.paragraph(&format!(
+            "With --control also: {}/ and {}/ (the controlled optimisations, as {}/, with the              design files O.json, A.json, B.json, C.json), {}/{} (the comparison) and {}/{}              (the three O's exposure map).",
+            files::SEMI_ACTIVE_DIR,
+            files::ACTIVE_DIR,
+            files::OPTIMIZE_DIR,
+            files::CONTROL_DIR,
+            files::COMPARISON_JSON,
+            files::CONTROL_DIR,
+            files::CONTROL_SWEEP_JSON
+        ));
+    }
     Ok(r.to_html())
 }
 

@@ -149,6 +149,9 @@ impl StudyData {
         let kp = opt.join("keypoints.json");
         let sweep = dir.join(files::EXPOSURE_DIR).join(files::SWEEP_JSON);
         let advise = dir.join(files::EXPOSURE_DIR).join(files::ADVISE_JSON);
+        let comparison = dir.join(files::CONTROL_DIR).join(files::COMPARISON_JSON);
+        let control_sweep = dir.join(files::CONTROL_DIR).join(files::CONTROL_SWEEP_JSON);
+        let optional = |p: &Path| p.exists();
         let data = StudyData {
             meta: read_json(&meta_path)?,
             validation: read_json(&dir.join(files::VALIDATION))?,
@@ -172,6 +175,16 @@ impl StudyData {
             },
             advise: if advise.exists() {
                 Some(read_json(&advise)?)
+            } else {
+                None
+            },
+            control: if optional(&comparison) {
+                Some(read_json(&comparison)?)
+            } else {
+                None
+            },
+            control_sweep: if optional(&control_sweep) {
+                Some(read_json(&control_sweep)?)
             } else {
                 None
             },
