@@ -93,9 +93,8 @@ fn designs(a: &Args, truck: &TruckSpec) -> Result<Vec<SweepDesign>> {
         out.push(design(&name, x.apply(truck, "design O")?));
     }
     if let Some(p) = &a.truck.design {
-        let name = p
-            .file_stem()
-            .map_or("design".to_string(), |n| n.to_string_lossy().into_owned());
+        let taken: Vec<String> = out.iter().map(|d| d.name.clone()).collect();
+        let name = crate::common::design_file_name(p, &taken);
         out.push(design(&name, a.truck.read()?));
     }
     Ok(out)

@@ -83,6 +83,27 @@ pub fn with_design_file(
     design.apply(&truck, &source)
 }
 
+/// The name a design file goes by in a sweep or an advise table: its file
+/// stem (`O` for `optimize-semi-active/O.json`), or, when that name is
+/// already `taken` (by `R`, a study's `O` or another file), its folder and
+/// stem (`optimize-semi-active/O`), else the whole path.
+pub fn design_file_name(p: &std::path::Path, taken: &[String]) -> String {
+    let stem = p
+        .file_stem()
+        .map_or("design".to_string(), |n| n.to_string_lossy().into_owned());
+    if !taken.contains(&stem) {
+        return stem;
+    }
+    let folder = p
+        .parent()
+        .and_then(|d| d.file_name())
+        .map(|d| format!("{}/{stem}", d.to_string_lossy()));
+    match folder {
+        Some(f) if !taken.contains(&f) => f,
+        _ => p.display().to_string(),
+    }
+}
+
 /// `--truck` and `--design`: the truck with a design's struts.
 #[derive(clap::Args, Clone, Debug)]
 pub struct TruckArgs {

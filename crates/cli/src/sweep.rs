@@ -271,22 +271,42 @@ pub fn run(a: Args) -> Result<()> {
             SweepDesign::new(name, truck)
         }
     };
-    let designs = list("--designs", &a.designs, |s| {
-        Ok(match s {
-            "R" | "r" => design("R", truck.clone()),
+    // The key points are named first, so that a design file called `O.json`
+    // beside a study's O gets a name of its own; the order stays the given one.
+    let given = list("--designs", &a.designs, |s| Ok(s.to_string()))?;
+    let mut slots: Vec<Option<SweepDesign>> = Vec::with_capacity(given.len());
+    for s in &given {
+        slots.push(match s.as_str() {
+            "R" | "r" => Some(design("R", truck.clone())),
             "O" | "o" => {
                 let (name, x) = design_o(&a.keypoints, &truck)?;
-                design(&name, x.apply(&truck, "design O")?)
+                Some(design(&name, x.apply(&truck, "design O")?))
             }
-            file => {
-                let p = PathBuf::from(file);
-                let name = p
-                    .file_stem()
-                    .map_or(file.to_string(), |n| n.to_string_lossy().into_owned());
-                design(&name, crate::common::with_design_file(&truck, &p)?)
-            }
-        })
-    })?;
+            _ => None,
+        });
+    }
+    let same_file = |a: &str, b: &str| {
+        let (a, b) = (std::fs::canonicalize(a), std::fs::canonicalize(b));
+        matches!((a, b), (Ok(a), Ok(b)) if a == b)
+    };
+    for (i, s) in given.iter().enumerate() {
+        if slots[i].is_none() {
+            let p = PathBuf::from(s);
+            // The same file again keeps its name, so the grid's check
+            // refuses it as given twice.
+            let again = (0..i).find(|&j| same_file(&given[j], s));
+            let name = match again.and_then(|j| slots[j].as_ref()) {
+                Some(d) => d.name.clone(),
+                None => {
+                    let taken: Vec<String> =
+                        slots.iter().flatten().map(|d| d.name.clone()).collect();
+                    crate::common::design_file_name(&p, &taken)
+                }
+            };
+            slots[i] = Some(design(&name, crate::common::with_design_file(&truck, &p)?));
+        }
+    }
+    let designs: Vec<SweepDesign> = slots.into_iter().flatten().collect();
     let exposure_h = positive("--exposure-h", a.exposure_h, 24.0, "h (one day)")?;
     let mut spec = SweepSpec::default_grid(designs);
     spec.levels = levels;

@@ -663,6 +663,50 @@ fn payloads_sweep_grids_keypoints_and_road_levels_are_checked_as_values() {
             "refused before the estimate: {err}"
         );
     }
+    // Design files called O.json in two folders beside the key point O get
+    // names of their own; the same file twice is refused.
+    let (a_dir, b_dir) = (dir.join("semi"), dir.join("active"));
+    for d in [&a_dir, &b_dir] {
+        std::fs::create_dir_all(d).unwrap();
+        std::fs::write(d.join("O.json"), r#"{"D_dvf_mm": 4.0}"#).unwrap();
+    }
+    let (fa, fb) = (a_dir.join("O.json"), b_dir.join("O.json"));
+    let files = format!("O,{},{}", fa.display(), fb.display());
+    let (code, out, err) = haulride(&[
+        "sweep",
+        "--designs",
+        &files,
+        "--classes",
+        "D",
+        "--speeds-kmh",
+        "20",
+        "--loads",
+        "empty",
+        "--seeds",
+        "1",
+        "--duration-s",
+        "10",
+        "--out",
+        o,
+        "--force",
+        "--quiet",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let mut names: Vec<String> = v["cells"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["design"].as_str().unwrap().to_string())
+        .collect();
+    names.dedup();
+    assert_eq!(names.len(), 3, "{names:?}");
+    assert!(names.contains(&"active/O".to_string()), "{names:?}");
+    let twice = format!("{},{}", fa.display(), fa.display());
+    let (code, _, err) = haulride(&["sweep", "--designs", &twice, "--out", o, "--force"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("given twice"), "{err}");
     // Key points of another truck: named from the run's checkpoint beside
     // them, or from their design R without one.
     let study = crate::interrupts::reference();
