@@ -44,6 +44,7 @@ mod seat_test;
 mod simulate;
 mod spine;
 mod study;
+mod surrogate;
 mod sweep;
 mod validate;
 mod wbv;

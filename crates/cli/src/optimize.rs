@@ -37,6 +37,8 @@ pub struct Args {
     #[command(flatten)]
     budget: BudgetArgs,
     #[command(flatten)]
+    surrogate: crate::surrogate::SurrogateArgs,
+    #[command(flatten)]
     scenarios: ScenarioArgs,
     #[command(flatten)]
     spec: SpecArgs,
@@ -399,9 +401,10 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     same(
         dir,
         "--algorithm",
-        a.budget.algorithm.as_deref(),
+        a.surrogate.algorithm(a.budget.algorithm.as_deref()),
         cp.algorithm.as_str(),
     )?;
+    a.surrogate.check_resume(dir, cp)?;
     same(dir, "--pop", a.budget.pop, cp.settings.pop)?;
     same(dir, "--gens", a.budget.gens, cp.settings.gens)?;
     same(dir, "--seed", a.budget.seed, cp.settings.seed)?;
@@ -560,7 +563,7 @@ pub fn run(a: Args) -> Result<()> {
             Campaign::resume(problem, cp, target.hypervolume_fn())?
         }
         None => {
-            let settings = a.budget.settings(target.defaults())?;
+            let settings = a.surrogate.apply(a.budget.settings(target.defaults())?)?;
             if !a.quiet {
                 errln!(
                     "optimising {} with {}: population {}, {} generations, seed {}, {} threads -> {}",

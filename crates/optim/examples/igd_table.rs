@@ -115,6 +115,7 @@ fn main() {
                 match &mut config {
                     AlgorithmConfig::Nsga2(c) => c.eliminate_duplicates = false,
                     AlgorithmConfig::Nsga3(c) => c.eliminate_duplicates = false,
+                    AlgorithmConfig::Nsga2Surrogate(c) => c.nsga2.eliminate_duplicates = false,
                 }
             }
             let algorithm = config.build().expect("valid settings");

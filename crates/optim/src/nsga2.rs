@@ -40,7 +40,16 @@ impl Nsga2 {
         &self.config
     }
 
-    fn offspring(&self, state: &Nsga2State, bounds: &[(f64, f64)], rng: &mut Rng) -> Vec<Vec<f64>> {
+    /// `n` new decision vectors of `state`'s population by binary
+    /// tournament, SBX and polynomial mutation, duplicates eliminated (all
+    /// random draws from `rng`, in the documented order).
+    pub(crate) fn offspring(
+        &self,
+        state: &Nsga2State,
+        bounds: &[(f64, f64)],
+        n: usize,
+        rng: &mut Rng,
+    ) -> Vec<Vec<f64>> {
         let crossover = SimulatedBinaryCrossover {
             eta: self.config.eta_c,
             probability: self.config.p_c,
@@ -68,7 +77,7 @@ impl Nsga2 {
         };
         make_offspring(
             &state.population,
-            self.config.pop_size,
+            n,
             bounds,
             select,
             &crossover,
@@ -78,7 +87,29 @@ impl Nsga2 {
         )
     }
 
-    fn check_state<P: Problem + ?Sized>(
+    /// Survival of the best `pop_size` of `state`'s population and
+    /// `offspring` (already evaluated), which become the next generation;
+    /// ties in crowding are cut with `rng` when the configuration says so.
+    pub(crate) fn survive(&self, state: &mut Nsga2State, offspring: &[Individual], mut rng: Rng) {
+        let merged: Vec<&Individual> = state.population.iter().chain(offspring).collect();
+        let merged_evaluations: Vec<&Evaluation> = merged.iter().map(|i| &i.evaluation).collect();
+        let tie_break = self.config.random_ties.then_some(&mut rng);
+        let survivors =
+            rank_and_crowding_survival(&merged_evaluations, self.config.pop_size, tie_break);
+        let population: Vec<Individual> = survivors
+            .indices
+            .iter()
+            .map(|&i| merged[i].clone())
+            .collect();
+        state.population = population;
+        state.rank = survivors.rank;
+        state.crowding = survivors.crowding;
+        state.rng = rng;
+        state.generation += 1;
+        state.n_evaluations += offspring.len();
+    }
+
+    pub(crate) fn check_state<P: Problem + ?Sized>(
         &self,
         problem: &P,
         bounds: &[(f64, f64)],
@@ -157,26 +188,9 @@ impl Algorithm for Nsga2 {
         let bounds = validated_bounds(problem)?;
         self.check_state(problem, &bounds, state)?;
         let mut rng = state.rng.clone();
-        let offspring_x = self.offspring(state, &bounds, &mut rng);
+        let offspring_x = self.offspring(state, &bounds, self.config.pop_size, &mut rng);
         let offspring = evaluate_individuals(problem, offspring_x)?;
-
-        let merged: Vec<&Individual> = state.population.iter().chain(&offspring).collect();
-        let merged_evaluations: Vec<&Evaluation> = merged.iter().map(|i| &i.evaluation).collect();
-        let tie_break = self.config.random_ties.then_some(&mut rng);
-        let survivors =
-            rank_and_crowding_survival(&merged_evaluations, self.config.pop_size, tie_break);
-        let population: Vec<Individual> = survivors
-            .indices
-            .iter()
-            .map(|&i| merged[i].clone())
-            .collect();
-
-        state.population = population;
-        state.rank = survivors.rank;
-        state.crowding = survivors.crowding;
-        state.rng = rng;
-        state.generation += 1;
-        state.n_evaluations += offspring.len();
+        self.survive(state, &offspring, rng);
         Ok(GenerationRecord::after(&*state, offspring))
     }
 }

@@ -228,6 +228,29 @@ pub struct RunSummary {
     pub out: String,
     /// The key points (suspension problem), as in `keypoints.json`.
     pub keypoints: Option<serde_json::Value>,
+    /// The surrogate's settings and use, for a surrogate-assisted run
+    /// (absent otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surrogate: Option<SurrogateUse>,
+}
+
+/// What a surrogate-assisted run spent: `evaluations` of the summary are
+/// its simulations, the model's predictions are counted here.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SurrogateUse {
+    /// Designs simulated per generation after the initial population.
+    pub batch: usize,
+    /// Candidates predicted per population member and generation.
+    pub candidates_per_offspring: usize,
+    /// Samples the models are fitted on, at most.
+    pub max_samples: usize,
+    /// Fraction of each batch chosen for distance to the samples.
+    pub explore_fraction: f64,
+    /// Simulated designs, the initial population included (the run's
+    /// evaluations).
+    pub simulations: usize,
+    /// Candidates the models predicted.
+    pub predicted: usize,
 }
 
 impl RunSummary {
@@ -252,6 +275,18 @@ impl RunSummary {
             igd: None,
             out: files.dir.display().to_string(),
             keypoints: None,
+            surrogate: campaign
+                .settings
+                .algorithm
+                .surrogate()
+                .map(|c| SurrogateUse {
+                    batch: c.batch_size(),
+                    candidates_per_offspring: c.candidates_per_offspring,
+                    max_samples: c.max_samples,
+                    explore_fraction: c.explore_fraction,
+                    simulations: last.evaluations,
+                    predicted: campaign.state.n_predicted().unwrap_or(0),
+                }),
         }
     }
 }

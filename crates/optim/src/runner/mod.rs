@@ -21,7 +21,8 @@ mod driver;
 mod outputs;
 
 pub use driver::{
-    drive, resume_campaign, run_campaign, CampaignFiles, CampaignObserver, Ending, Flow, RunSummary,
+    drive, resume_campaign, run_campaign, CampaignFiles, CampaignObserver, Ending, Flow,
+    RunSummary, SurrogateUse,
 };
 pub use outputs::{
     evaluation_rows, evaluations_header, write_evaluations_csv, write_history_csv,
@@ -496,10 +497,7 @@ impl Checkpoint {
                 last.evaluations, self.archive_rows
             ));
         }
-        let state_algorithm = match &self.state {
-            AnyState::Nsga2(_) => "nsga2",
-            AnyState::Nsga3(_) => "nsga3",
-        };
+        let state_algorithm = self.state.algorithm_name();
         let config = &self.settings.algorithm;
         if self.algorithm != state_algorithm || config.name() != state_algorithm {
             return Err(format!(

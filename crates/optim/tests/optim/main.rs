@@ -6,3 +6,4 @@ mod convergence;
 mod indicators;
 mod nsga2;
 mod nsga3;
+mod surrogate;
