@@ -27,10 +27,13 @@ pub struct SurrogateArgs {
 }
 
 impl SurrogateArgs {
-    /// The surrogate's settings from these options over the defaults.
-    fn config(&self) -> SurrogateConfig {
+    /// The surrogate's settings from these options over the defaults; the
+    /// models are fitted on 600 samples, or on the population when it is
+    /// larger.
+    fn config(&self, pop: usize) -> SurrogateConfig {
         let default = SurrogateConfig::default();
         SurrogateConfig {
+            max_samples: default.max_samples.max(pop),
             batch: self.surrogate_batch,
             candidates_per_offspring: self
                 .surrogate_candidates
@@ -47,7 +50,7 @@ impl SurrogateArgs {
         }
         let algorithm = settings
             .algorithm
-            .with_surrogate(self.config())
+            .with_surrogate(self.config(settings.pop))
             .ok_or_else(|| {
                 CliError::usage(
                     "--algorithm",
@@ -56,11 +59,14 @@ impl SurrogateArgs {
                 )
             })?;
         if let Err(e) = algorithm.build() {
-            let (flag, value) = if e.to_string().contains("candidates_per_offspring") {
+            let text = e.to_string();
+            let (flag, value) = if text.contains("candidates_per_offspring") {
                 (
                     "--surrogate-candidates",
                     self.surrogate_candidates.unwrap_or_default().to_string(),
                 )
+            } else if text.contains("max_samples") {
+                ("--pop", settings.pop.to_string())
             } else {
                 (
                     "--surrogate-batch",
@@ -71,7 +77,7 @@ impl SurrogateArgs {
                 flag,
                 value,
                 format!(
-                    "{e} (population {}; max_samples 600 needs a population of at most 600)",
+                    "with --surrogate and a population of {}: {text}",
                     settings.pop
                 ),
             ));

@@ -74,9 +74,24 @@ fn interrupted_equals_uninterrupted_with(
     stop: &str,
     algorithm: &str,
 ) {
-    let full = temp_dir(&format!("{problem}-{algorithm}-full"));
-    let part = temp_dir(&format!("{problem}-{algorithm}-part"));
-    let base = [
+    resumed_run_matches(problem, pop, gens, stop, algorithm, &[]);
+}
+
+/// A run stopped after generation `stop` and resumed writes the same
+/// front and archive as the run without a stop; `extra` options are given
+/// to both (not to the resume).
+fn resumed_run_matches(
+    problem: &str,
+    pop: &str,
+    gens: &str,
+    stop: &str,
+    algorithm: &str,
+    extra: &[&str],
+) {
+    let label = if extra.is_empty() { "" } else { "-extra" };
+    let full = temp_dir(&format!("{problem}-{algorithm}{label}-full"));
+    let part = temp_dir(&format!("{problem}-{algorithm}{label}-part"));
+    let mut base = vec![
         "optimize",
         "--problem",
         problem,
@@ -90,6 +105,7 @@ fn interrupted_equals_uninterrupted_with(
         algorithm,
         "--quiet",
     ];
+    base.extend_from_slice(extra);
     let mut a: Vec<&str> = base.to_vec();
     a.extend(["--out", full.to_str().unwrap()]);
     let (code, _, err) = haulride(&a);
@@ -111,7 +127,16 @@ fn interrupted_equals_uninterrupted_with(
         );
     }
     let run: serde_json::Value = serde_json::from_str(&read(&part.join("run.json"))).unwrap();
-    assert_eq!(run["algorithm"], algorithm);
+    if extra.contains(&"--surrogate") {
+        assert_eq!(run["algorithm"], "nsga2-surrogate");
+        let evaluations = run["evaluations"].as_u64().unwrap();
+        assert_eq!(run["surrogate"]["simulations"].as_u64(), Some(evaluations));
+        let archived = read(&part.join("evaluations.csv")).lines().count() as u64 - 1;
+        assert_eq!(archived, evaluations);
+        assert!(run["surrogate"]["predicted"].as_u64().unwrap() > evaluations);
+    } else {
+        assert_eq!(run["algorithm"], algorithm);
+    }
     let _ = std::fs::remove_dir_all(full);
     let _ = std::fs::remove_dir_all(part);
 }
@@ -129,6 +154,35 @@ fn nsga3_resumes_to_the_uninterrupted_front() {
     let (code, _, err) = haulride(&["optimize", "--problem", "zdt1", "--algorithm", "moead"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("moead") && err.contains("nsga3"), "{err}");
+}
+
+#[test]
+fn surrogate_runs_resume_to_the_uninterrupted_front() {
+    let batch = ["--surrogate", "--surrogate-batch", "5"];
+    resumed_run_matches("zdt1", "20", "10", "4", "nsga2", &batch);
+    resumed_run_matches("suspension", "8", "3", "2", "nsga2", &batch[..1]);
+    // Surrogate options must fit the population and the algorithm.
+    for (extra, flag) in [
+        (
+            vec!["--surrogate", "--surrogate-batch", "21"],
+            "--surrogate-batch",
+        ),
+        (
+            vec!["--surrogate", "--surrogate-candidates", "0"],
+            "--surrogate-candidates",
+        ),
+        (vec!["--surrogate", "--algorithm", "nsga3"], "--algorithm"),
+    ] {
+        let dir = temp_dir("surrogate-misuse");
+        let mut args = vec!["optimize", "--problem", "zdt1", "--pop", "20", "--quiet"];
+        args.extend(extra);
+        args.extend(["--out", dir.to_str().unwrap()]);
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(flag) && !err.contains("panicked"), "{err}");
+        assert!(!dir.join("run.json").exists());
+        let _ = std::fs::remove_dir_all(dir);
+    }
 }
 
 #[test]
