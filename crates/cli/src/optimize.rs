@@ -398,13 +398,13 @@ fn check_resume_control(a: &Args, dir: &Path, stored: Option<&ControlTuning>) ->
 fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     use crate::resume::{same, same_folder, same_truck};
     same(dir, "--problem", a.problem.as_deref(), cp.problem.as_str())?;
+    a.surrogate.check_resume(dir, cp)?;
     same(
         dir,
         "--algorithm",
         a.surrogate.algorithm(a.budget.algorithm.as_deref()),
         cp.algorithm.as_str(),
     )?;
-    a.surrogate.check_resume(dir, cp)?;
     same(dir, "--pop", a.budget.pop, cp.settings.pop)?;
     same(dir, "--gens", a.budget.gens, cp.settings.gens)?;
     same(dir, "--seed", a.budget.seed, cp.settings.seed)?;

@@ -161,6 +161,44 @@ fn surrogate_runs_resume_to_the_uninterrupted_front() {
     let batch = ["--surrogate", "--surrogate-batch", "5"];
     resumed_run_matches("zdt1", "20", "10", "4", "nsga2", &batch);
     resumed_run_matches("suspension", "8", "3", "2", "nsga2", &batch[..1]);
+    // A plain run is not continued with the surrogate, nor a surrogate
+    // run with another batch.
+    for (extra, flag) in [
+        (vec!["--surrogate"], "--surrogate"),
+        (
+            vec!["--surrogate", "--surrogate-batch", "6"],
+            "--surrogate-batch",
+        ),
+    ] {
+        let dir = temp_dir("surrogate-resume-misuse");
+        let mut args = vec![
+            "optimize",
+            "--problem",
+            "zdt1",
+            "--pop",
+            "20",
+            "--gens",
+            "6",
+        ];
+        args.extend([
+            "--quiet",
+            "--stop-after-gen",
+            "2",
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        if extra.len() > 1 {
+            args.extend(["--surrogate", "--surrogate-batch", "5"]);
+        }
+        let (code, _, err) = haulride(&args);
+        assert_eq!(code, 130, "{err}");
+        let mut again = vec!["optimize", "--resume", dir.to_str().unwrap(), "--quiet"];
+        again.extend(extra);
+        let (code, _, err) = haulride(&again);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(&format!("`{flag}`")), "{err}");
+        let _ = std::fs::remove_dir_all(dir);
+    }
     // Surrogate options must fit the population and the algorithm.
     for (extra, flag) in [
         (
