@@ -39,6 +39,8 @@ pub struct Args {
     #[command(flatten)]
     budget: BudgetArgs,
     #[command(flatten)]
+    surrogate: crate::surrogate::SurrogateArgs,
+    #[command(flatten)]
     scenarios: ScenarioArgs,
     #[command(flatten)]
     spec: SpecArgs,
@@ -411,10 +413,11 @@ fn check_resume_control(a: &Args, dir: &Path, stored: Option<&ControlTuning>) ->
 fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     use crate::resume::{same, same_folder, same_truck};
     same(dir, "--problem", a.problem.as_deref(), cp.problem.as_str())?;
+    a.surrogate.check_resume(dir, cp)?;
     same(
         dir,
         "--algorithm",
-        a.budget.algorithm.as_deref(),
+        a.surrogate.algorithm(a.budget.algorithm.as_deref()),
         cp.algorithm.as_str(),
     )?;
     same(dir, "--pop", a.budget.pop, cp.settings.pop)?;
@@ -582,7 +585,7 @@ pub fn run(a: Args) -> Result<()> {
             Campaign::resume(problem, cp, target.hypervolume_fn())?
         }
         None => {
-            let settings = a.budget.settings(target.defaults())?;
+            let settings = a.surrogate.apply(a.budget.settings(target.defaults())?)?;
             if !a.quiet {
                 errln!(
                     "optimising {} with {}: population {}, {} generations, seed {}, {} threads -> {}",
