@@ -5,7 +5,7 @@
 use crate::common::{claim_output, print_json, BudgetArgs, OutputMode, TruckArgs};
 use crate::error::{CliError, Result};
 use crate::scenarios::{training_spec, HoldoutArgs, ScenarioArgs, SpecArgs};
-use haulride::input::design::{Design, DESIGN_KEYS};
+use haulride::input::design::Design;
 use haulride::input::truck::TruckSpec;
 use haulride::tuning::controlled::MAX_POWER_LIMIT_KW;
 use haulride::tuning::{
@@ -263,30 +263,7 @@ impl Target {
 
 /// Point O of a passive run's `keypoints.json`.
 fn passive_o(path: &Path) -> Result<Design> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::from(haulride::error::Error::io(path, e)))?;
-    let json: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| haulride::error::Error::Parse {
-            file: file.clone(),
-            message: format!("{e} (a keypoints.json of haulride optimize)"),
-        })?;
-    let values: Option<Vec<f64>> = DESIGN_KEYS
-        .iter()
-        .map(|k| json.get("O")?.get(*k)?.as_f64())
-        .collect();
-    values
-        .and_then(|v| Design::from_slice(&v))
-        .ok_or_else(|| {
-            haulride::error::Error::Parse {
-                file,
-                message: format!(
-                    "point O with its eight strut values ({}) is missing: not a keypoints.json of haulride optimize",
-                    DESIGN_KEYS.join(", ")
-                ),
-            }
-            .into()
-        })
+    Ok(haulride::tuning::controlled::passive_point_o(path)?)
 }
 
 /// The controlled study the options ask for; `None` for the passive one.

@@ -213,6 +213,31 @@ impl ControlKind {
     }
 }
 
+/// Point O's eight strut values from a passive run's `keypoints.json` at
+/// `path` (the lift-off reference of a controlled study); an error naming
+/// the file when it cannot be read or holds no point O.
+pub fn passive_point_o(path: &std::path::Path) -> Result<Design> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let json: serde_json::Value = serde_json::from_str(&text).map_err(|e| Error::Parse {
+        file: file.clone(),
+        message: format!("{e} (a keypoints.json of haulride optimize)"),
+    })?;
+    let values: Option<Vec<f64>> = DESIGN_KEYS
+        .iter()
+        .map(|k| json.get("O")?.get(*k)?.as_f64())
+        .collect();
+    values
+        .and_then(|v| Design::from_slice(&v))
+        .ok_or_else(|| Error::Parse {
+            file,
+            message: format!(
+                "point O with its eight strut values ({}) is missing: not a keypoints.json of haulride optimize",
+                DESIGN_KEYS.join(", ")
+            ),
+        })
+}
+
 /// How a controlled study constrains its designs: what a checkpoint stores
 /// of it beside the passive study's context.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
