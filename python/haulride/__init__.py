@@ -159,15 +159,21 @@ def evaluate_designs(
     fast: bool = True,
     truck_toml: Optional[str] = None,
     stroke_margin_mm: Optional[float] = None,
+    control: Optional[str] = None,
+    max_power_kw: Optional[float] = None,
+    power_objective: bool = False,
+    passive_keypoints: Optional[PathLike] = None,
 ) -> Evaluation:
     """Evaluates designs in the paper's optimisation scenario.
 
     Parameters
     ----------
-    X : array (n, 8)
+    X : array (n, 8), or (n, 8 + k) with ``control``
         One design per row, columns :data:`DESIGN_KEYS` (kPa, kPa, L, L,
         mm, mm, mm, mm), each finite and inside :data:`BOUNDS` (the
-        truck's ``[optimisation]`` bounds).
+        truck's ``[optimisation]`` bounds); with ``control``, the
+        controller's ``k`` values follow in the order and bounds of
+        :func:`control_variables`.
     road_seeds : int or sequence of int
         Road realisations (ISO 8608, the paper's level), from 1 to
         :data:`MAX_SEEDS` distinct seeds from 0 to 2**64 - 1; every design
@@ -203,6 +209,25 @@ def evaluate_designs(
         :data:`MAX_MARGIN_MM`), held on every seed. None (default): 0 for
         one seed, :data:`SEVERAL_SCENARIOS_MARGIN_MM` for several, as
         ``haulride optimize --road-seeds``.
+    control : {None, "passive", "semi-active", "active"}
+        Controlled struts, as ``haulride optimize --control``: the designs
+        run with the truck file's ``[control]`` hardware by the
+        optimiser's controlled path, with its tyre lift-off constraint (no
+        more lift-off on a road than the reference passive design) and,
+        for the active strut, its power limit. The controlled path has one
+        kernel: ``fast`` does not apply to it. None or "passive": the
+        passive struts.
+    max_power_kw : float, optional
+        Limit of the truck's mean pump power (kW, above 0; active only),
+        as ``--max-power-kw``; default 30 kW, none with
+        ``power_objective``.
+    power_objective : bool
+        The mean pump power is a fourth objective instead of a limit
+        (active only), as ``--power-objective``.
+    passive_keypoints : path, optional
+        A passive run's ``keypoints.json``: its point O is the lift-off
+        reference (default: the truck's own struts R), as
+        ``--passive-keypoints``.
 
     Returns
     -------
@@ -210,7 +235,8 @@ def evaluate_designs(
         ``F`` (n, 3: m/s^2, deg, deg), ``violation`` (n, m),
         ``constraint`` (n, m), ``strokes`` (n, 4, mm), ``feasible`` (n,),
         ``failure`` (per design None or why it could not be simulated; its
-        ``F`` is then inf and its strokes NaN).
+        ``F`` is then inf and its strokes NaN); with ``control`` also
+        ``liftoff_s_per_road`` (n, s) and ``mean_power_kw`` (n, kW).
 
     Raises
     ------
@@ -220,10 +246,62 @@ def evaluate_designs(
         values), a missing or invalid truck file (naming the path and the
         field). A wrong type is an :class:`InputTypeError`.
     """
-    a = _design_matrix(X)
+    ckw = _control_options(control, max_power_kw, power_objective, passive_keypoints)
+    kind = ckw["control"]
+    keys = DESIGN_KEYS if kind in (None, "passive") else control_keys(kind)
+    a = _args.design_matrix(X, keys)
     kw = _options(road_seeds, aggregate, cabin_objective, truck, cvar_alpha, truck_toml, stroke_margin_mm)
-    d = _haulride.evaluate_designs(a, threads=_threads(threads), fast=_args.boolean(fast, "fast"), **kw)
+    d = _haulride.evaluate_designs(a, threads=_threads(threads), fast=_args.boolean(fast, "fast"), **kw, **ckw)
     return Evaluation._from_native(d)
+
+
+CONTROL_KINDS = 'None, "passive", "semi-active" or "active"'
+
+
+def _control_options(control: Any, max_power_kw: Any, power_objective: Any, passive_keypoints: Any) -> Dict[str, Any]:
+    """The control keywords of the native evaluation, checked."""
+    kind = _args.optional_text(control, "control", CONTROL_KINDS)
+    if kind not in (None, "passive", "semi-active", "active"):
+        raise InputError(f"control = {kind!r} must be {CONTROL_KINDS}")
+    return dict(
+        control=kind,
+        max_power_kw=_args.optional_real(max_power_kw, "max_power_kw", "above 0 kW"),
+        power_objective=_args.boolean(power_objective, "power_objective"),
+        passive_keypoints=_args.path(passive_keypoints, "passive_keypoints"),
+    )
+
+
+def control_variables(kind: str) -> Tuple[Dict[str, Any], ...]:
+    """The controller's decision variables of a controlled strut.
+
+    Parameters
+    ----------
+    kind : {"semi-active", "active"}
+        The controlled strut.
+
+    Returns
+    -------
+    tuple of dict
+        Per variable, in the order of the columns after the eight strut
+        values: ``key``, ``unit``, ``label`` and ``bounds`` (lower, upper),
+        the ranges ``haulride optimize --control`` searches.
+
+    Raises
+    ------
+    InputError
+        An unknown kind, or "passive" (no controller variables).
+    """
+    kind = _args.text(kind, "kind", '"semi-active" or "active"')
+    return tuple(
+        dict(key=k, unit=u, label=label, bounds=(lo, hi))
+        for k, u, label, lo, hi in _haulride.control_variables(kind)
+    )
+
+
+def control_keys(kind: str) -> Tuple[str, ...]:
+    """The columns of a controlled design: :data:`DESIGN_KEYS`, then the
+    keys of :func:`control_variables`."""
+    return DESIGN_KEYS + tuple(v["key"] for v in control_variables(kind))
 
 
 def _design_dict(design: Any) -> Optional[Dict[str, float]]:
@@ -450,6 +528,7 @@ def wbv(signal: Any, fs: float, weighting: str = "Wk", exposure_h: float = 8.0) 
 
 __all__ = [
     "BOUNDS",
+    "CONTROL_KINDS",
     "DEFAULT_CVAR_ALPHA",
     "DESIGN_KEYS",
     "DESIGN_LABELS",
@@ -469,6 +548,8 @@ __all__ = [
     "STROKE_NAMES",
     "SimulationError",
     "Vibration",
+    "control_keys",
+    "control_variables",
     "design_space",
     "evaluate_designs",
     "road",

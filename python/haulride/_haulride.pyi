@@ -35,7 +35,12 @@ def evaluate_designs(
     threads: Optional[int] = None,
     fast: bool = False,
     stroke_margin_mm: Optional[float] = None,
+    control: Optional[str] = None,
+    max_power_kw: Optional[float] = None,
+    power_objective: bool = False,
+    passive_keypoints: Optional[str] = None,
 ) -> Dict[str, Any]: ...
+def control_variables(kind: str) -> List[Tuple[str, str, str, float, float]]: ...
 def evaluate_study(x: npt.NDArray[np.float64], *, study: str, threads: Optional[int] = None) -> Dict[str, Any]: ...
 def check_designs(
     x: npt.NDArray[np.float64], *, truck: Optional[str] = None, truck_toml: Optional[str] = None

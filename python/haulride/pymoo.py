@@ -12,6 +12,13 @@ optimiser's constraint of ``haulride optimize`` (m: the stroke-band
 violation, plus the penalties of a failed run and of a run beyond the
 model's validity; ``G <= 0`` is feasible). A population is
 evaluated as one batch by the Rust library (``elementwise=False``).
+
+With ``control="semi-active"`` or ``"active"`` the problem is that of
+``haulride optimize --control``: the eight strut values and the
+controller's (:func:`haulride.control_variables`) as variables, the
+optimiser's constraint with the tyre lift-off limit and, for the active
+strut, the power limit, or the mean pump power (kW) as a fourth objective
+with ``power_objective=True``.
 """
 
 from __future__ import annotations
@@ -38,6 +45,11 @@ class TuningProblem(Problem):
     fast : bool
         The batched SIMD path (default True: the optimiser's path of
         ``haulride optimize``); False for the scalar reference path.
+    control, max_power_kw, power_objective, passive_keypoints
+        Controlled struts, as :func:`haulride.evaluate_designs`: ``n_var``
+        is 8 plus the controller's variables, ``n_obj`` 4 with
+        ``power_objective``. A controlled problem evaluates here (no
+        ``client``).
     client : distributed.Client, optional
         Evaluate every population on this Dask cluster
         (:func:`haulride.distributed.evaluate_designs`, chunks of ``chunk_s``
@@ -71,6 +83,10 @@ class TuningProblem(Problem):
         client: Any = None,
         chunk_s: float = 5.0,
         stroke_margin_mm: Optional[float] = None,
+        control: Optional[str] = None,
+        max_power_kw: Optional[float] = None,
+        power_objective: bool = False,
+        passive_keypoints: Any = None,
         **kwargs: Any,
     ) -> None:
         from haulride import _args
@@ -86,6 +102,19 @@ class TuningProblem(Problem):
         )
         # Every option checked now, not at the first generation.
         haulride._options(road_seeds, aggregate, cabin_objective, truck, cvar_alpha, None, stroke_margin_mm)
+        ckw = haulride._control_options(control, max_power_kw, power_objective, passive_keypoints)
+        self.controlled = ckw["control"] not in (None, "passive")
+        if self.controlled:
+            self.options.update(ckw)
+            if client is not None:
+                raise haulride.InputError(
+                    f"client: a controlled problem (control={ckw['control']!r}) evaluates here; give client=None"
+                )
+            # The options that belong to another strut fail now, not at
+            # the first generation.
+            haulride.evaluate_designs(np.empty((0, len(haulride.control_keys(ckw["control"])))), **self.options)
+        elif any(v for k, v in ckw.items() if k != "control"):
+            haulride.evaluate_designs(np.empty((0, 8)), **self.options, **ckw)
         self.threads = _args.threads(threads)
         self.client = _args.client(client)
         self.chunk_s = chunk_s
@@ -94,12 +123,18 @@ class TuningProblem(Problem):
 
             distributed._check_chunk_s(chunk_s)
         bounds, _ = haulride.design_space(truck)
+        xl, xu = list(bounds[:, 0]), list(bounds[:, 1])
+        if self.controlled:
+            for v in haulride.control_variables(ckw["control"]):
+                xl.append(v["bounds"][0])
+                xu.append(v["bounds"][1])
+        self.power_objective = ckw["power_objective"]
         super().__init__(
-            n_var=8,
-            n_obj=3,
+            n_var=len(xl),
+            n_obj=4 if self.power_objective else 3,
             n_ieq_constr=1,
-            xl=np.array(bounds[:, 0]),
-            xu=np.array(bounds[:, 1]),
+            xl=np.array(xl),
+            xu=np.array(xu),
             elementwise=False,
             **kwargs,
         )
@@ -112,12 +147,16 @@ class TuningProblem(Problem):
 
             threads = 1 if self.threads is None else self.threads
             r = distributed.evaluate_designs(X, self.client, chunk_s=self.chunk_s, threads=threads, **self.options)
-        out["F"] = np.where(np.isfinite(r.F), r.F, haulride.FAILED_OBJECTIVE)
+        F = r.F if not self.power_objective else np.column_stack([r.F, r.mean_power_kw])
+        out["F"] = np.where(np.isfinite(F), F, haulride.FAILED_OBJECTIVE)
         # The optimiser's constraint: the violation plus the penalties of
         # a failed run and of a run beyond the model's validity.
         out["G"] = r.constraint[:, None]
         out["strokes"] = r.strokes
         out["violation"] = r.violation
+        if self.controlled:
+            out["liftoff_s_per_road"] = r.liftoff_s_per_road
+            out["mean_power_kw"] = r.mean_power_kw
 
 
 __all__ = ["TuningProblem"]

@@ -68,6 +68,14 @@ class Evaluation(_Fields):
         Whether the design keeps the stroke band on every road.
     failure : list of (str or None)
         Per design, why it could not be simulated, or None.
+    liftoff_s_per_road : ndarray (n,) or None
+        Controlled struts only: the mean tyre lift-off time per road (s).
+        With controlled struts the violation also counts the lift-off
+        beyond the reference's, the constraint also the power beyond the
+        limit, and ``feasible`` means every constraint holds.
+    mean_power_kw : ndarray (n,) or None
+        Controlled struts only: the truck's mean pump power (kW, 0 for
+        semi-active struts), the mean over the roads.
     """
 
     F: np.ndarray
@@ -76,13 +84,20 @@ class Evaluation(_Fields):
     strokes: np.ndarray
     feasible: np.ndarray
     failure: List[Optional[str]]
+    liftoff_s_per_road: Optional[np.ndarray] = None
+    mean_power_kw: Optional[np.ndarray] = None
+
+    def keys(self) -> List[str]:
+        """The fields, without the controlled struts' fields of a passive
+        evaluation."""
+        return [f.name for f in dataclasses.fields(self) if getattr(self, f.name) is not None]
 
     def __len__(self) -> int:
         return len(self.violation)
 
     @classmethod
     def _from_native(cls, d: Dict[str, Any]) -> "Evaluation":
-        return cls(**{f.name: d[f.name] for f in dataclasses.fields(cls)})
+        return cls(**{f.name: d[f.name] for f in dataclasses.fields(cls) if f.name in d})
 
     @classmethod
     def concat(cls, parts: Sequence["Evaluation"]) -> "Evaluation":
@@ -92,6 +107,8 @@ class Evaluation(_Fields):
         for f in dataclasses.fields(cls):
             if f.name == "failure":
                 fields[f.name] = [x for p in parts for x in p.failure]
+            elif any(getattr(p, f.name) is None for p in parts):
+                fields[f.name] = None
             else:
                 fields[f.name] = np.concatenate([getattr(p, f.name) for p in parts])
         return cls(**fields)

@@ -9,6 +9,7 @@
 //! `haulride.SimulationError` (a failed computation), by the library
 //! error's kind ([`errors`]).
 
+mod control;
 mod errors;
 mod evaluate;
 mod json;
@@ -102,6 +103,37 @@ pub(crate) fn outcomes_dict<'py>(
     Ok(d)
 }
 
+/// The outcomes of controlled designs as `evaluate_designs` returns them:
+/// the passive dict (the constraint the controlled problem's, with the
+/// lift-off and power limits) and the tyre lift-off per road (s) and the
+/// truck's mean pump power (kW).
+fn controlled_dict<'py>(
+    py: Python<'py>,
+    problem: &haulride::tuning::ControlledProblem,
+    outs: &[haulride::tuning::ControlledDesignOutcome],
+) -> PyResult<Bound<'py, PyDict>> {
+    let passive: Vec<DesignOutcome> = outs.iter().map(|o| o.outcome.clone()).collect();
+    let d = outcomes_dict(py, &passive)?;
+    let constraint: Vec<f64> = outs
+        .iter()
+        .map(|o| problem.to_evaluation(o).violation)
+        .collect();
+    let liftoff: Vec<f64> = outs.iter().map(|o| o.liftoff_s_per_road).collect();
+    let power: Vec<f64> = outs.iter().map(|o| o.mean_power_kw).collect();
+    // Feasible: every constraint holds (the stroke band, the lift-off
+    // and the power limit).
+    let feasible: Vec<bool> = outs
+        .iter()
+        .zip(&constraint)
+        .map(|(o, c)| o.outcome.feasible() && *c <= 0.0)
+        .collect();
+    d.set_item("constraint", PyArray1::from_vec(py, constraint))?;
+    d.set_item("feasible", PyArray1::from_vec(py, feasible))?;
+    d.set_item("liftoff_s_per_road", PyArray1::from_vec(py, liftoff))?;
+    d.set_item("mean_power_kw", PyArray1::from_vec(py, power))?;
+    Ok(d)
+}
+
 /// Parses the cabin objective.
 pub(crate) fn cabin(text: &str) -> PyResult<CabinObjective> {
     options::cabin_objective(text)
@@ -115,7 +147,7 @@ pub(crate) fn seed_list(seeds: Vec<u64>) -> PyResult<SeedList> {
 
 /// See `haulride.evaluate_designs`.
 #[pyfunction]
-#[pyo3(signature = (x, *, road_seeds=vec![1], aggregate="mean", cvar_alpha=DEFAULT_CVAR_ALPHA, cabin_objective="unweighted", truck=None, truck_toml=None, threads=None, fast=true, stroke_margin_mm=None))]
+#[pyo3(signature = (x, *, road_seeds=vec![1], aggregate="mean", cvar_alpha=DEFAULT_CVAR_ALPHA, cabin_objective="unweighted", truck=None, truck_toml=None, threads=None, fast=true, stroke_margin_mm=None, control=None, max_power_kw=None, power_objective=false, passive_keypoints=None))]
 #[allow(clippy::too_many_arguments)]
 fn evaluate_designs<'py>(
     py: Python<'py>,
@@ -129,8 +161,27 @@ fn evaluate_designs<'py>(
     threads: Option<usize>,
     fast: bool,
     stroke_margin_mm: Option<f64>,
+    control: Option<String>,
+    max_power_kw: Option<f64>,
+    power_objective: bool,
+    passive_keypoints: Option<String>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let xs = design_rows(&x)?;
+    let options = control::ControlOptions {
+        control,
+        max_power_kw,
+        power_objective,
+        passive_keypoints,
+    };
+    let controlled = control::kind(options.control.as_deref())?.is_some();
+    let xs = if controlled {
+        x.as_array()
+            .rows()
+            .into_iter()
+            .map(|r| r.to_vec())
+            .collect()
+    } else {
+        design_rows(&x)?
+    };
     let seeds = seed_list(road_seeds)?;
     let margin = stroke_margin_mm.unwrap_or(ScenarioSpec::default_margin_mm(seeds.len()));
     ScenarioSpec::check_margin_mm(margin, "argument", "stroke_margin_mm").map_err(py_err)?;
@@ -142,6 +193,17 @@ fn evaluate_designs<'py>(
     };
     let source = truck_source(truck, truck_toml)?;
     let pool = pool(threads).map_err(input_err)?;
+    if let Some(tuning) = options.tuning(&source)? {
+        let (problem, outs) = py.allow_threads(|| {
+            with_threads(&pool, || -> PyResult<_> {
+                let problem = control::problem(&source, &set, tuning)?;
+                control::check_rows(&xs, &problem)?;
+                let outs = control::evaluate(&problem, &xs);
+                Ok((problem, outs))
+            })
+        })?;
+        return controlled_dict(py, &problem, &outs);
+    }
     let outs = py.allow_threads(|| -> PyResult<Vec<DesignOutcome>> {
         with_threads(&pool, || {
             let ev = scenario_evaluator(&source, &set).map_err(py_err)?;
@@ -249,6 +311,7 @@ fn _haulride(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(evaluate_study, m)?)?;
     m.add_function(wrap_pyfunction!(truck_design_space, m)?)?;
     m.add_function(wrap_pyfunction!(check_designs, m)?)?;
+    m.add_function(wrap_pyfunction!(control::control_variables, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::road, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::wbv, m)?)?;
