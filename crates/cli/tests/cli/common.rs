@@ -37,3 +37,20 @@ pub fn empty_dir(name: &str) -> PathBuf {
 pub fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
+
+/// The JSON of a command's output, or a panic showing the text.
+pub fn json(text: &str) -> serde_json::Value {
+    serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
+}
+
+/// A scenario file in `dir` of two roads (seeds 1-2) with the paper's runs
+/// cut to 4 s and no manoeuvres, so an optimisation takes seconds; its path.
+pub fn two_short_roads(dir: &Path) -> String {
+    let p = dir.join("short.toml");
+    std::fs::write(
+        &p,
+        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
+    )
+    .unwrap();
+    p.display().to_string()
+}

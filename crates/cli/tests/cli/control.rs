@@ -4,24 +4,8 @@
 //! their rows), resume and thread count, the power limit of the active
 //! strut, and the options' misuse.
 
-use super::common::{empty_dir, haulride, read};
+use super::common::{empty_dir, haulride, json, read, two_short_roads};
 use std::path::{Path, PathBuf};
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
-}
-
-/// A scenario file of two roads with the paper's runs cut to 4 s, no
-/// manoeuvres.
-fn short_scenarios(dir: &Path) -> String {
-    let p = dir.join("short.toml");
-    std::fs::write(
-        &p,
-        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
-    )
-    .unwrap();
-    p.display().to_string()
-}
 
 /// `optimize --scenarios SC` with `args`, into `dir/name`.
 fn optimize(dir: &Path, sc: &str, name: &str, args: &[&str]) -> (i32, String, PathBuf) {
@@ -62,7 +46,7 @@ fn csv_rows(p: &Path) -> Vec<std::collections::HashMap<String, String>> {
 #[test]
 fn a_semi_active_run_resumes_ignores_threads_and_its_design_files_evaluate_to_their_rows() {
     let dir = empty_dir("control-semi");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let base = ["--control", "semi-active", "--pop", "16", "--gens", "3"];
     let with = |extra: &[&'static str]| -> Vec<&'static str> { [&base[..], extra].concat() };
     let (code, err, full) = optimize(&dir, &sc, "full", &with(&["--threads", "2"]));
@@ -161,7 +145,7 @@ fn a_semi_active_run_resumes_ignores_threads_and_its_design_files_evaluate_to_th
 #[test]
 fn every_feasible_active_row_keeps_the_power_limit() {
     let dir = empty_dir("control-active");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let (code, err, out) = optimize(
         &dir,
         &sc,
@@ -226,7 +210,7 @@ fn every_feasible_active_row_keeps_the_power_limit() {
 #[test]
 fn control_options_are_checked() {
     let dir = empty_dir("control-misuse");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let bad: [(&[&str], &str); 7] = [
         (&["--control", "full"], "passive, semi-active or active"),
         (

@@ -3,23 +3,7 @@
 //! independent of the thread count, `eval-batch`, and the held-out objects
 //! of `keypoints.json`.
 
-use crate::common::{empty_dir, fresh_dir, haulride, read};
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
-}
-
-/// A scenario file of two roads with the paper's runs cut to 4 s, no
-/// manoeuvres.
-fn short_scenarios(dir: &std::path::Path) -> String {
-    let p = dir.join("short.toml");
-    std::fs::write(
-        &p,
-        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
-    )
-    .unwrap();
-    p.display().to_string()
-}
+use crate::common::{empty_dir, fresh_dir, haulride, json, read, two_short_roads};
 
 #[test]
 fn evaluate_road_seeds_rows_equal_single_road_runs() {
@@ -65,7 +49,7 @@ fn evaluate_road_seeds_rows_equal_single_road_runs() {
 #[test]
 fn robust_run_resumes_byte_for_byte_and_ignores_the_thread_count() {
     let dir = empty_dir("robust-resume");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let run = |name: &str, extra: &[&str]| {
         let out = dir.join(name);
         let mut a = vec![
@@ -179,7 +163,7 @@ fn aggregation_options_without_several_roads_are_refused() {
 #[test]
 fn eval_batch_writes_one_row_per_design_and_names_bad_cells() {
     let dir = empty_dir("eval-batch");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let designs = dir.join("designs.csv");
     std::fs::write(
         &designs,
@@ -239,7 +223,7 @@ fn eval_batch_writes_one_row_per_design_and_names_bad_cells() {
 #[test]
 fn holdout_front_reruns_front_designs_across_the_front() {
     let dir = empty_dir("holdout-front");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let run = |name: &str, extra: &[&str]| {
         let o = dir.join(name).display().to_string();
         let mut a = vec![

@@ -4,24 +4,9 @@
 //! the files do not depend on the thread count, a resumed run keeps its
 //! step and refuses another, and a step outside 1-2.5 ms is refused.
 
-use crate::common::{empty_dir, haulride, read};
+use crate::common::{empty_dir, haulride, json, read, two_short_roads};
 use serde_json::json;
 use std::path::Path;
-
-fn json(text: &str) -> serde_json::Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("{e}: {text}"))
-}
-
-/// Two roads with the paper's runs cut to 4 s, no manoeuvres.
-fn short_scenarios(dir: &Path) -> String {
-    let p = dir.join("short.toml");
-    std::fs::write(
-        &p,
-        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
-    )
-    .unwrap();
-    p.display().to_string()
-}
 
 /// `optimize` on the short scenarios (population 8, 3 generations) into
 /// `dir/name` with `extra` options; returns (code, stderr, folder).
@@ -61,7 +46,7 @@ fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
 #[test]
 fn screened_rows_are_the_scenarios_step_runs_to_the_bit() {
     let dir = empty_dir("screening-rows");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let (code, err, two) = run(
         &dir,
         &sc,
@@ -175,7 +160,7 @@ fn screened_rows_are_the_scenarios_step_runs_to_the_bit() {
 #[test]
 fn a_step_of_one_ms_is_the_plain_run_and_resume_keeps_the_step() {
     let dir = empty_dir("screening-resume");
-    let sc = short_scenarios(&dir);
+    let sc = two_short_roads(&dir);
     let (code, err, plain) = run(&dir, &sc, "plain", &[]);
     assert_eq!(code, 0, "{err}");
     let (code, err, off) = run(&dir, &sc, "off", &["--screen-step-ms", "1"]);
