@@ -457,9 +457,11 @@ pub fn interrupted() -> bool {
     INTERRUPTED.load(std::sync::atomic::Ordering::SeqCst)
 }
 
-/// Asks the run to stop as a first Ctrl-C asks the optimiser: at the end of
-/// its current generation, with a checkpoint (for `study --stop-at`).
+/// Asks the run to stop exactly as a first Ctrl-C does: the optimiser at
+/// the end of its current generation, with a checkpoint; the stages without
+/// per-step checkpoints between scenarios (also used by `study --stop-at`).
 pub fn request_interrupt() {
+    haulride::stop::request();
     INTERRUPTED.store(true, std::sync::atomic::Ordering::SeqCst);
 }
 

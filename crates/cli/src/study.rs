@@ -148,16 +148,9 @@ impl StudyObserver for Bar {
             errln!("study stage: {}", stage.label());
         }
         if self.stop_at.and_then(StopAt::stage) == Some(stage) {
-            if matches!(
-                stage,
-                Stage::Optimisation | Stage::SemiActiveOptimisation | Stage::ActiveOptimisation
-            ) {
-                // As Ctrl-C: the first generation is finished and
-                // checkpointed.
-                crate::common::request_interrupt();
-            } else {
-                haulride::stop::request();
-            }
+            // Exactly as a Ctrl-C as the stage starts (an optimisation's
+            // first generation is finished and checkpointed).
+            crate::common::request_interrupt();
         }
         // The stage before is done (the generations count themselves).
         if matches!(

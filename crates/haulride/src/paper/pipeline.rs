@@ -266,6 +266,15 @@ pub enum Stage {
 }
 
 impl Stage {
+    /// Whether the stage is an optimiser campaign (checkpointed generation
+    /// by generation).
+    pub fn is_optimisation(self) -> bool {
+        matches!(
+            self,
+            Stage::Optimisation | Stage::SemiActiveOptimisation | Stage::ActiveOptimisation
+        )
+    }
+
     /// A short description for progress displays.
     pub fn label(self) -> &'static str {
         match self {
@@ -310,12 +319,20 @@ impl<'a> Stages<'a> {
 
     /// Starts `stage`: ends the study with [`Error::Interrupted`] naming
     /// the stage that ran if a stop was asked for during it, else tells the
-    /// observer and ends it naming `stage` if the observer asked for one.
+    /// observer and ends it naming `stage` if a stop is asked for as it
+    /// starts. An optimisation stage is the exception: a stop asked for as
+    /// it starts is its campaign's, which finishes its first generation and
+    /// checkpoints it, so that what a stop leaves behind does not depend on
+    /// the microseconds between the announcement and the first generation.
     fn enter(&mut self, stage: Stage) -> Result<()> {
         self.check()?;
         self.current = Some(stage);
         self.observer.stage(stage);
-        self.check()
+        if stage.is_optimisation() {
+            Ok(())
+        } else {
+            self.check()
+        }
     }
 
     /// [`Error::Interrupted`] naming the stage running if a stop was asked for.
