@@ -64,23 +64,15 @@ impl TruckFileArgs {
     }
 }
 
-/// `truck` with the design file `p` applied: its strut values and, with a
-/// `control` block, its controller (docs/control.md), checked together
-/// (the semi-active valve's range holds the design's orifice).
+/// `truck` with the design file `p` applied: its strut values, with a
+/// `control` block its controller (docs/control.md), checked together
+/// (the semi-active valve's range holds the design's orifice), and with a
+/// `seat` block its seat's setting.
 pub fn with_design_file(
     truck: &TruckSpec,
     p: &std::path::Path,
 ) -> haulride::error::Result<TruckSpec> {
-    let source = p.display().to_string();
-    let (design, control) = haulride::control::design::read_design_file(p)?;
-    let mut truck = truck.clone();
-    if let Some(c) = control {
-        let x = design.resolved(&truck);
-        let x = x.values();
-        c.validate(&source, "control", [x[6], x[7]])?;
-        truck.control.controller = c;
-    }
-    design.apply(&truck, &source)
+    haulride::input::design_file::DesignFile::apply_file(truck, p)
 }
 
 /// The name a design file goes by in a sweep or an advise table: its file
@@ -110,8 +102,9 @@ pub struct TruckArgs {
     #[command(flatten)]
     pub file: TruckFileArgs,
     /// Strut design (a JSON object with any of the eight strut parameters,
-    /// the keys of the columns of pareto.csv, and an optional `control`
-    /// block: the struts' controller, docs/control.md).
+    /// the keys of the columns of pareto.csv, an optional `control` block:
+    /// the struts' controller, docs/control.md, and an optional `seat`
+    /// block: the seat's `f_n_hz` and `zeta`, docs/wbv.md).
     #[arg(long, value_name = "FILE.json")]
     pub design: Option<PathBuf>,
 }

@@ -73,7 +73,7 @@ enum Command {
     Road(road::Args),
     /// Multi-objective optimisation of the eight strut parameters (NSGA-II),
     /// or of a standard test problem.
-    Optimize(optimize::Args),
+    Optimize(Box<optimize::Args>),
     /// Run one design (--design FILE.json) through the optimisation scenario.
     Evaluate(evaluate::Args),
     /// Evaluate many designs (a CSV with the eight parameters, such as
@@ -124,7 +124,7 @@ fn run() -> i32 {
         Command::Params(a) => params::run(a),
         Command::Modes(a) => modes::run(a),
         Command::Road(a) => road::run(a),
-        Command::Optimize(a) => optimize::run(a),
+        Command::Optimize(a) => optimize::run(*a),
         Command::Evaluate(a) => evaluate::run(a),
         Command::EvalBatch(a) => eval_batch::run(a),
         Command::Study(a) => study::run(a),

@@ -9,7 +9,7 @@ use haulride::input::design::Design;
 use haulride::input::truck::TruckSpec;
 use haulride::tuning::controlled::MAX_POWER_LIMIT_KW;
 use haulride::tuning::{
-    tuning_columns, CabinObjective, ControlKind, ControlTuning, StudyContext, TuningStudy,
+    CabinObjective, ControlKind, ControlTuning, SeatTuning, StudyContext, TuningStudy,
     DEFAULT_MAX_POWER_KW, FAILED_OBJECTIVE, SUSPENSION_PROBLEM,
 };
 use haulride_optim::runner::{
@@ -67,6 +67,19 @@ pub struct Args {
     /// it); default: the truck's own struts.
     #[arg(long, value_name = "FILE")]
     passive_keypoints: Option<PathBuf>,
+    /// Tune the driver's seat with the struts: its natural frequency and
+    /// damping ratio join the eight strut values, objective 1 is the seat
+    /// pan's a_w (`--cabin-objective seat-aw`, the default with it), and a
+    /// design is feasible only if the seat stays off its end stops on
+    /// every training run (docs/wbv.md, "Tuning the seat"). The truck needs
+    /// a `[seat]` section (the preset has one).
+    #[arg(long)]
+    seat: bool,
+    /// With --seat: how far the seat may go into its end-stop bumpers (mm,
+    /// from 0, off them, to the bumper length, the default: it may
+    /// compress them but not bottom through them).
+    #[arg(long, value_name = "MM")]
+    seat_stop_mm: Option<f64>,
     /// Search at this RK4 step (ms, from 1 to 2.5; default 1, the
     /// scenarios' own step): the final population is run again at the
     /// scenarios' step and every reported number comes from those runs
@@ -143,11 +156,12 @@ impl Target {
     fn build(name: &str, a: &Args) -> Result<Target> {
         if name == SUSPENSION_PROBLEM {
             let t = a.truck.read()?;
-            crate::common::check_seat_objective(&t, &a.truck.label(), a.scenarios.cabin())?;
+            let scenarios = seat_scenarios(a)?;
+            crate::common::check_seat_objective(&t, &a.truck.label(), scenarios.cabin())?;
             let mut study = TuningStudy::with_scenarios(
                 &t,
-                &a.scenarios.base(),
-                training_spec(&a.scenarios, &a.spec, a.no_racing)?,
+                &scenarios.base(),
+                training_spec(&scenarios, &a.spec, a.no_racing)?,
                 a.holdout.seeds()?,
             )?;
             if let Some(n) = a.holdout.holdout_front {
@@ -156,14 +170,22 @@ impl Target {
             if let Some(tuning) = control_tuning(a, &t)? {
                 study = study.with_control(tuning)?;
             }
+            if a.seat {
+                study = study.with_seat(SeatTuning {
+                    stop_allowance_mm: a.seat_stop_mm,
+                })?;
+            }
             if let Some(ms) = a.screen_step_ms {
                 study = study.with_screening(ms)?;
             }
             return Ok(Target::Suspension(Box::new(study)));
         }
-        if let Some((flag, value)) = a.control_option().or(a
-            .screen_step_ms
-            .map(|v| ("--screen-step-ms", v.to_string())))
+        if let Some((flag, value)) = a
+            .control_option()
+            .or(a
+                .screen_step_ms
+                .map(|v| ("--screen-step-ms", v.to_string())))
+            .or(a.seat.then(|| ("--seat", "on".to_string())))
         {
             return Err(CliError::usage(
                 flag,
@@ -215,10 +237,7 @@ impl Target {
 
     fn columns(&self) -> Columns {
         match self {
-            Target::Suspension(s) => match s.control() {
-                Some(c) => c.tuning.columns(),
-                None => tuning_columns(),
-            },
+            Target::Suspension(s) => s.columns(),
             Target::Test(p) => Columns::generic(p.n_var(), p.n_obj()),
         }
     }
@@ -264,6 +283,43 @@ impl Target {
 /// Point O of a passive run's `keypoints.json`.
 fn passive_o(path: &Path) -> Result<Design> {
     Ok(haulride::tuning::controlled::passive_point_o(path)?)
+}
+
+/// The scenario options with `--seat`'s objective: the seat pan's a_w
+/// unless `--cabin-objective` names it already; another objective beside
+/// `--seat` is refused.
+fn seat_scenarios(a: &Args) -> Result<crate::scenarios::ScenarioArgs> {
+    let mut scenarios = a.scenarios.clone();
+    if let (false, Some(mm)) = (a.seat, a.seat_stop_mm) {
+        return Err(CliError::usage(
+            "--seat-stop-mm",
+            mm,
+            "applies to a seated run only: give --seat",
+        ));
+    }
+    if let (true, Some(kind)) = (a.seat, &a.control) {
+        if kind != "passive" {
+            return Err(CliError::usage(
+                "--seat",
+                "on",
+                format!("the seat is tuned with passive struts (leave --control {kind} out)"),
+            ));
+        }
+    }
+    if a.seat {
+        match scenarios.cabin_objective {
+            None => scenarios.cabin_objective = Some(crate::options::CabinChoice::SeatAw),
+            Some(c) if CabinObjective::from(c) != CabinObjective::SeatAw => {
+                return Err(CliError::usage(
+                    "--cabin-objective",
+                    CabinObjective::from(c).name(),
+                    "--seat tunes the seat on the seat pan's a_w: give seat-aw or leave the option out",
+                ))
+            }
+            Some(_) => {}
+        }
+    }
+    Ok(scenarios)
 }
 
 /// The controlled study the options ask for; `None` for the passive one.
@@ -444,6 +500,26 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
         };
     };
     check_resume_control(a, dir, ctx.control.as_ref())?;
+    if a.seat && ctx.seat.is_none() {
+        return Err(CliError::usage(
+            "--seat",
+            "on",
+            format!(
+                "it contradicts the checkpoint in {}, whose run keeps the truck's own seat; \
+                 leave the option out to continue the stored run, or start a new run with --force",
+                dir.display()
+            ),
+        ));
+    }
+    if let Some(mm) = a.seat_stop_mm {
+        // The stored run's allowance, resolved on its own truck's seat.
+        let seat = ctx.truck()?.seat;
+        let stored = match (ctx.seat, seat) {
+            (Some(t), Some(s)) => t.allowance_mm(&s),
+            _ => 0.0,
+        };
+        same(dir, "--seat-stop-mm", Some(mm), stored)?;
+    }
     same(
         dir,
         "--screen-step-ms",
@@ -651,7 +727,7 @@ pub fn run(a: Args) -> Result<()> {
                 table = k.markdown;
                 finish.keypoints = Some(k.json);
                 written.push_str(", keypoints.json, keypoints.md");
-                if study.control().is_some() {
+                if study.control().is_some() || study.seat().is_some() {
                     written.push_str(", O.json, A.json, B.json, C.json");
                 }
             } else {

@@ -96,7 +96,29 @@ impl ScenarioArgs {
                 base,
                 SeedList::parse(s, "command line", "--road-seeds")?,
             )),
-            (None, Some(p)) => Some(ScenarioSet::from_file(p)?),
+            (None, Some(p)) => {
+                let set = ScenarioSet::from_file(p)?;
+                // The file owns the objective; one asked for beside it must
+                // agree, not be silently dropped.
+                if let Some(c) = self.cabin_objective.map(CabinObjective::from) {
+                    if c != set.cabin_objective {
+                        return Err(Error::invalid(
+                            "command line",
+                            "--cabin-objective",
+                            c.name(),
+                            format!(
+                                "contradicts the scenario file {}, whose cabin_objective is {} \
+                                 (the paper's unweighted when the key is absent): put \
+                                 cabin_objective = \"{}\" in the file",
+                                p.display(),
+                                set.cabin_objective.name(),
+                                c.name()
+                            ),
+                        ));
+                    }
+                }
+                Some(set)
+            }
             (None, None) => None,
         })
     }

@@ -35,7 +35,7 @@ pub struct Args {
     loads: String,
     /// Designs, comma-separated: R (the truck file's struts), O (key point O
     /// of --keypoints, or the paper's Table 4 O without it), or a design
-    /// JSON file (with its optional `control` block, as `--design`).
+    /// JSON file (with its optional `control` and `seat` blocks, as `--design`).
     #[arg(long, value_name = "R,O,FILE", default_value = "R,O")]
     designs: String,
     /// keypoints.json of a study, for the design O.

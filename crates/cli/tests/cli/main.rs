@@ -18,6 +18,7 @@ mod resume;
 mod road_files;
 mod robust;
 mod screening;
+mod seat_tuning;
 mod spine;
 mod study;
 mod wbv;

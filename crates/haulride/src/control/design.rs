@@ -4,9 +4,7 @@
 
 use super::law::DemandGains;
 use crate::error::{Error, Result};
-use crate::input::design::{PartialDesign, DESIGN_KEYS};
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
 /// Which struts a design has, with the parameters of their controller.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -235,37 +233,4 @@ impl ControlDesign {
             }
         }
     }
-}
-
-/// Reads a design JSON file that may carry a controller beside the eight
-/// strut values: the keys of [`DESIGN_KEYS`] and an optional `control`
-/// block (a [`ControlDesign`]: `{"kind": "semi-active", ...}`).
-pub fn read_design_file(path: &Path) -> Result<(PartialDesign, Option<ControlDesign>)> {
-    let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-    let parse = |e: serde_json::Error, what: &str| Error::Parse {
-        file: file.clone(),
-        message: format!("{e} ({what})"),
-    };
-    let mut value: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| parse(e, "a design file is a JSON object"))?;
-    let control = match value.as_object_mut().and_then(|o| o.remove("control")) {
-        Some(c) => Some(serde_json::from_value::<ControlDesign>(c).map_err(|e| {
-            parse(
-                e,
-                "the `control` block is {\"kind\": \"passive\" | \"semi-active\" | \"active\", ...}; see docs/control.md",
-            )
-        })?),
-        None => None,
-    };
-    let design: PartialDesign = serde_json::from_value(value).map_err(|e| {
-        parse(
-            e,
-            &format!(
-                "a design is a JSON object with any of the keys {} and an optional `control` block",
-                DESIGN_KEYS.join(", ")
-            ),
-        )
-    })?;
-    Ok((design, control))
 }

@@ -13,6 +13,8 @@ use super::problem::FAILED_OBJECTIVE;
 use super::scenario::{CabinObjective, TuningScenario};
 use super::scenario_set::{check_disjoint, default_holdout_seeds, DEFAULT_HOLDOUT_COUNT};
 use super::screening::{confirm, confirmation_runs, ScreeningProblem, ScreeningReport};
+use super::seated::{SeatTuning, SeatedProblem};
+use super::seated_outputs::SeatedKeyPoints;
 use super::spec::ScenarioSpec;
 use crate::error::{Error, Result};
 use crate::input::design::Design;
@@ -59,6 +61,11 @@ pub struct StudyContext {
     /// ([`super::screening`]); absent: the scenarios' own step.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub screen_step_ms: Option<f64>,
+    /// The seat's natural frequency and damping ratio tuned with the eight
+    /// strut values and the seat-travel constraint ([`super::seated`]);
+    /// absent: the truck's own seat, if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat: Option<SeatTuning>,
 }
 
 /// Front designs re-run on the held-out roads by default, besides the key
@@ -143,6 +150,9 @@ pub struct TuningStudy {
     /// The search at a coarser step (stored in the context); `None`: the
     /// search runs at the scenarios' own step.
     screen: Option<Box<ScreeningProblem>>,
+    /// The seated problem, when the study tunes the seat with the struts
+    /// (stored in the context); `None`: the truck's own seat, if any.
+    seat: Option<Box<SeatedProblem>>,
 }
 
 impl TuningStudy {
@@ -198,6 +208,7 @@ impl TuningStudy {
             holdout_front: None,
             control: None,
             screen: None,
+            seat: None,
         })
     }
 
@@ -223,6 +234,14 @@ impl TuningStudy {
                 "controlled struts are searched at the scenarios' own step (leave --screen-step-ms out)",
             ));
         }
+        if self.seat.is_some() {
+            return Err(Error::invalid(
+                "command line",
+                "--control",
+                tuning.kind.name(),
+                "controlled struts are tuned with the truck's own seat (leave --seat out)",
+            ));
+        }
         let hw = self.problem.evaluator.truck().control.hardware();
         let problem = ControlledProblem::new(self.problem.evaluator.clone(), tuning, hw)?;
         self.control = Some(Box::new(problem));
@@ -241,6 +260,14 @@ impl TuningStudy {
                 "--screen-step-ms",
                 step_ms,
                 "applies to passive struts only (leave it out with --control)",
+            ));
+        }
+        if self.seat.is_some() && step_ms != super::MIN_SCREEN_STEP_MS {
+            return Err(Error::invalid(
+                "command line",
+                "--screen-step-ms",
+                step_ms,
+                "applies to the struts alone (leave it out with --seat)",
             ));
         }
         if step_ms == super::MIN_SCREEN_STEP_MS {
@@ -303,6 +330,45 @@ impl TuningStudy {
         self.control.as_deref()
     }
 
+    /// The study with the seat's natural frequency and damping ratio tuned
+    /// with the eight strut values under the seat-travel constraint
+    /// ([`SeatedProblem`]); objective 1 must be the seat pan's a_w. R stays
+    /// the truck's own struts and seat.
+    pub fn with_seat(mut self, tuning: SeatTuning) -> Result<TuningStudy> {
+        if let Some(c) = &self.control {
+            return Err(Error::invalid(
+                "command line",
+                "--seat",
+                "on",
+                format!(
+                    "the seat is tuned with passive struts (leave --control {} out)",
+                    c.tuning.kind.name()
+                ),
+            ));
+        }
+        if let Some(s) = &self.screen {
+            return Err(Error::invalid(
+                "command line",
+                "--seat",
+                "on",
+                format!(
+                    "the seat is tuned at the scenarios' own step (leave --screen-step-ms {} out)",
+                    s.step_ms()
+                ),
+            ));
+        }
+        self.seat = Some(Box::new(SeatedProblem::new(
+            self.problem.evaluator.clone(),
+            tuning,
+        )?));
+        Ok(self)
+    }
+
+    /// The seated problem, if the study tunes the seat.
+    pub fn seat(&self) -> Option<&SeatedProblem> {
+        self.seat.as_deref()
+    }
+
     /// Re-runs `n` designs of the final front (spread evenly along the
     /// cabin objective) on the held-out roads besides the key points;
     /// from 0 to [`MAX_HOLDOUT_FRONT`].
@@ -327,6 +393,9 @@ impl TuningStudy {
         )?;
         if let Some(c) = &ctx.control {
             study = study.with_control(c.clone())?;
+        }
+        if let Some(t) = ctx.seat {
+            study = study.with_seat(t)?;
         }
         if let Some(ms) = ctx.screen_step_ms {
             super::screening::check_screen_step_ms(ms, "checkpoint", "screen_step_ms")?;
@@ -359,10 +428,11 @@ impl TuningStudy {
 
     /// The problem the optimiser optimises.
     pub fn optimisation_problem(&self) -> &dyn Problem {
-        match (&self.control, &self.screen) {
-            (Some(c), _) => &**c,
-            (None, Some(s)) => &**s,
-            (None, None) => &self.problem,
+        match (&self.control, &self.screen, &self.seat) {
+            (Some(c), _, _) => &**c,
+            (None, Some(s), _) => &**s,
+            (None, None, Some(s)) => &**s,
+            (None, None, None) => &self.problem,
         }
     }
 
@@ -392,6 +462,7 @@ impl TuningStudy {
             holdout_front: self.holdout_front,
             control: self.control.as_ref().map(|c| c.tuning.clone()),
             screen_step_ms: self.screen.as_ref().map(|s| s.step_ms()),
+            seat: self.seat.as_ref().map(|s| s.tuning),
         }
     }
 
@@ -455,11 +526,17 @@ impl TuningStudy {
             dir: dir.to_path_buf(),
             problem: SUSPENSION_PROBLEM.into(),
             context: self.context(),
-            columns: match &self.control {
-                Some(c) => c.tuning.columns(),
-                None => tuning_columns(),
-            },
+            columns: self.columns(),
             failed_objective: FAILED_OBJECTIVE,
+        }
+    }
+
+    /// Columns of the campaign's CSV files.
+    pub fn columns(&self) -> haulride_optim::runner::Columns {
+        match (&self.control, &self.seat) {
+            (Some(c), _) => c.tuning.columns(),
+            (None, Some(_)) => SeatedProblem::columns(),
+            (None, None) => tuning_columns(),
         }
     }
 
@@ -475,15 +552,27 @@ impl TuningStudy {
             return Ok(None);
         };
         let mut json = keypoints_json(&points);
-        let (roads, controlled) = match &self.control {
-            None => {
+        let mut extra_markdown = String::new();
+        let roads = match (&self.control, &self.seat) {
+            (None, Some(p)) => {
+                let k = SeatedKeyPoints::of(self, p, &points, front)?;
+                k.attach(&mut json);
+                let held = SeatedKeyPoints::front_holdout(self, p, front, self.holdout_front())?;
+                if !held.is_empty() {
+                    json["front_holdout"] = serde_json::Value::Array(held);
+                }
+                k.write_design_files(dir)?;
+                extra_markdown = k.markdown();
+                k.roads
+            }
+            (None, None) => {
                 let front_roads = self.front_roads(front)?;
                 if !front_roads.is_empty() {
                     json["front_holdout"] = front_holdout_json(&front_roads);
                 }
-                (self.point_roads(&points)?, None)
+                self.point_roads(&points)?
             }
-            Some(c) => {
+            (Some(c), _) => {
                 let k =
                     super::controlled_outputs::ControlledKeyPoints::of(self, c, &points, front)?;
                 k.attach(&mut json);
@@ -492,15 +581,14 @@ impl TuningStudy {
                     json["front_holdout"] = serde_json::Value::Array(held);
                 }
                 k.write_design_files(dir)?;
-                (k.roads.clone(), Some(k))
+                extra_markdown = k.markdown();
+                k.roads
             }
         };
         attach_roads(&mut json, &roads);
         haulride_io::write_json(dir.join("keypoints.json"), &json)?;
         let mut markdown = keypoints_markdown(&points, self.reference.violation, front.len());
-        if let Some(k) = &controlled {
-            markdown.push_str(&k.markdown());
-        }
+        markdown.push_str(&extra_markdown);
         let spec = self.training_spec();
         let training: Vec<(String, [f64; 3])> = [
             ("R", &points.r),

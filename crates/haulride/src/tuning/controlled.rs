@@ -73,7 +73,7 @@ pub struct ControlVariable {
     pub bounds: [f64; 2],
 }
 
-const fn var(
+pub(super) const fn var(
     key: &'static str,
     unit: &'static str,
     label: &'static str,
@@ -407,6 +407,7 @@ fn scenario_value(o: ControlledOutcome, liftoff_reference: Option<f64>) -> Scena
             strokes_mm: [f64::NAN; 4],
             failure: Some(f),
             control: None,
+            seat: None,
         };
     }
     let excess = liftoff_reference.map_or(0.0, |r| (o.liftoff_s - r).max(0.0));
@@ -425,6 +426,7 @@ fn scenario_value(o: ControlledOutcome, liftoff_reference: Option<f64>) -> Scena
             liftoff_s: o.liftoff_s,
             mean_power_kw: o.mean_power_kw,
         }),
+        seat: None,
     }
 }
 

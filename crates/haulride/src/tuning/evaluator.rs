@@ -103,6 +103,12 @@ impl Evaluator {
         Evaluator::new(truck, &ScenarioSpec::single(scenario))
     }
 
+    /// Whether the scenarios' road inputs are kept between evaluations
+    /// (not [`Evaluator::streamed`]).
+    pub fn keeps_inputs(&self) -> bool {
+        self.keep_inputs
+    }
+
     /// The set, aggregation, margin and racing.
     pub fn spec(&self) -> &ScenarioSpec {
         &self.spec

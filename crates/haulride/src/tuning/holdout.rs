@@ -119,6 +119,49 @@ pub struct RoadSummary {
     /// scenarios that ran; absent for a passive design.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlSummary>,
+    /// The seat's travel over the scenarios that ran, when objective 1 is
+    /// taken at the seat pan; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat: Option<SeatSummary>,
+}
+
+/// The seat's travel over a set of roads (the `seat` object of a
+/// `holdout` or `training` summary of a seat-pan study).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeatSummary {
+    /// Travel used per scenario (mm).
+    pub travel_used_mm: ObjectiveStats,
+    /// Penetration into the end-stop bumpers per scenario (mm).
+    pub stop_penetration_mm: ObjectiveStats,
+    /// Scenarios on which the seat never reached a bumper.
+    pub off_stops: usize,
+}
+
+impl SeatSummary {
+    /// The summary of a design's seated scenario values; `None` when
+    /// none carries a seat.
+    pub fn of(scenarios: &[Option<ScenarioValue>]) -> Option<SeatSummary> {
+        let values: Vec<_> = scenarios
+            .iter()
+            .flatten()
+            .filter(|s| s.failure.is_none())
+            .filter_map(|s| s.seat)
+            .collect();
+        if values.is_empty() {
+            return None;
+        }
+        let of = |f: &dyn Fn(&super::outcome::SeatValue) -> f64| {
+            ObjectiveStats::of(&values.iter().map(f).collect::<Vec<_>>())
+        };
+        Some(SeatSummary {
+            travel_used_mm: of(&|v| v.travel_used_mm),
+            stop_penetration_mm: of(&|v| v.stop_penetration_mm),
+            off_stops: values
+                .iter()
+                .filter(|v| v.stop_penetration_mm <= 0.0)
+                .count(),
+        })
+    }
 }
 
 /// A controlled design's tyre lift-off and pump power over a set of roads
@@ -223,6 +266,7 @@ impl RoadSummary {
                 .fold(f64::NEG_INFINITY, f64::max),
             per_scenario: rows,
             control: ControlSummary::of(scenarios),
+            seat: SeatSummary::of(scenarios),
         }
     }
 }

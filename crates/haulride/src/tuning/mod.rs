@@ -13,7 +13,9 @@
 //!   scenario for a single road; [`outcome`]: what a design achieves;
 //! - [`problem`]: the optimiser's view ([`TuningProblem`]);
 //!   [`controlled`]: the same with controlled struts, the controller's
-//!   parameters tuned with the eight ([`ControlledProblem`]); [`campaign`]:
+//!   parameters tuned with the eight ([`ControlledProblem`]); [`seated`]:
+//!   the same with the driver's seat tuned with the eight
+//!   ([`SeatedProblem`], its key points in [`seated_outputs`]); [`campaign`]:
 //!   the study around it, its checkpoint context and key points;
 //! - [`screening`]: the search at a coarser step, its front confirmed at
 //!   the scenarios' own step;
@@ -34,6 +36,8 @@ pub mod problem;
 pub mod scenario;
 pub mod scenario_set;
 pub mod screening;
+pub mod seated;
+pub mod seated_outputs;
 pub mod spec;
 
 pub use aggregate::Aggregate;
@@ -48,12 +52,12 @@ pub use controlled::{
 pub use evaluator::{EvalMode, Evaluator};
 pub use holdout::{
     attach_roads, mean_sd, point_roads, road_summaries, roads_markdown, ControlSummary,
-    ObjectiveStats, PointRoads, RoadRow, RoadSummary,
+    ObjectiveStats, PointRoads, RoadRow, RoadSummary, SeatSummary,
 };
 pub use keypoints::{key_points, FrontMember, KeyPoints, PAPER_E, PAPER_TABLE4};
 pub use one_road::{combine, RoadScenario};
 pub use outcome::{
-    band_excursion_mm, ControlValue, DesignOutcome, ScenarioValue, FAILED_RUN_PENALTY,
+    band_excursion_mm, ControlValue, DesignOutcome, ScenarioValue, SeatValue, FAILED_RUN_PENALTY,
     NO_EQUILIBRIUM_PENALTY,
 };
 pub use outputs::{keypoints_json, keypoints_markdown, tuning_columns, TABLE4_ROWS};
@@ -68,5 +72,8 @@ pub use scenario_set::{
 };
 pub use screening::{
     check_screen_step_ms, ScreeningProblem, ScreeningReport, MAX_SCREEN_STEP_MS, MIN_SCREEN_STEP_MS,
+};
+pub use seated::{
+    SeatTuning, SeatedDesignOutcome, SeatedProblem, SEAT_EXTRA_NAMES, SEAT_VARIABLES,
 };
 pub use spec::{ScenarioSpec, MAX_MARGIN_MM, SEVERAL_SCENARIOS_MARGIN_MM};

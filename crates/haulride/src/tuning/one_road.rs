@@ -18,7 +18,7 @@
 //! resolved once, and each load case's [`Params`] is the case's own with
 //! those struts put in.
 
-use super::outcome::{ScenarioValue, FAILED_RUN_PENALTY, NO_EQUILIBRIUM_PENALTY};
+use super::outcome::{ScenarioValue, SeatValue, FAILED_RUN_PENALTY, NO_EQUILIBRIUM_PENALTY};
 use super::scenario::{CabinObjective, RunCase, TuningScenario};
 use crate::comfort::{Weighting, WeightingFilter};
 use crate::error::{Error, Result};
@@ -194,7 +194,64 @@ impl RoadScenario {
     ) -> Vec<ScenarioValue> {
         let groups: Vec<Vec<ScenarioValue>> = designs
             .par_chunks(kernel.lanes())
-            .map(|group| self.evaluate_group(kernel, group, tables))
+            .map(|group| self.evaluate_group(kernel, group, None, tables))
+            .collect();
+        groups.into_iter().flatten().collect()
+    }
+
+    /// Evaluates designs that each bring their own seat (`optimize
+    /// --seat`) on this scenario: [`RoadScenario::evaluate`] with the seat
+    /// of `designs[i].1` riding design `i`'s lane, and the seat's
+    /// penetration into its end stops beyond `stop_allowance_m` (m) added
+    /// to each value's violation (docs/wbv.md, "Tuning the seat"). The
+    /// road inputs are kept for the next call if `keep_inputs`, else built
+    /// for this one (unless kept already), as
+    /// [`RoadScenario::evaluate_once`]. The scenario's objective must be
+    /// taken at the seat pan ([`CabinObjective::needs_seat`]); a seat the
+    /// truck file's checks refuse (an air column too short for the travel)
+    /// is a failed design with the reason.
+    ///
+    /// # Panics
+    ///
+    /// As [`RoadScenario::evaluate`], and if the scenario's objective has
+    /// no seat.
+    pub fn evaluate_seated(
+        &self,
+        kernel: Kernel,
+        designs: &[(Design, crate::input::truck::SeatSpec)],
+        stop_allowance_m: f64,
+        keep_inputs: bool,
+    ) -> Vec<ScenarioValue> {
+        assert!(
+            self.seat.is_some(),
+            "a seated evaluation needs a seat-pan objective"
+        );
+        if designs.is_empty() {
+            return vec![];
+        }
+        let built;
+        let tables: &[Result<CaseInputs>] = match (keep_inputs, self.inputs.get()) {
+            (_, Some(kept)) => kept,
+            (true, None) => self.inputs.get_or_init(|| Arc::new(self.case_inputs())),
+            (false, None) => {
+                built = self.case_inputs();
+                &built
+            }
+        };
+        let groups: Vec<Vec<ScenarioValue>> = designs
+            .par_chunks(kernel.lanes())
+            .map(|group| {
+                let xs: Vec<Design> = group.iter().map(|d| d.0).collect();
+                let seats: Vec<std::result::Result<SeatParams, String>> = group
+                    .iter()
+                    .map(|(_, s)| {
+                        crate::input::truck::check_seat(s, "design")
+                            .map(|()| SeatParams::new(s))
+                            .map_err(|e| e.to_string())
+                    })
+                    .collect();
+                self.evaluate_group(kernel, &xs, Some((&seats, stop_allowance_m)), tables)
+            })
             .collect();
         groups.into_iter().flatten().collect()
     }
@@ -252,10 +309,17 @@ impl RoadScenario {
 
     /// Up to [`Kernel::lanes`] designs through every case, together: the
     /// one design evaluation, whatever the lane type.
+    ///
+    /// With `seats` (one per design, and the allowed end-stop penetration,
+    /// m), each design's lane carries its own seat (a seat that cannot be
+    /// built fails its design) and the seat's end-stop penetration beyond
+    /// the allowance joins the violation; without, every lane carries the
+    /// truck's seat, if the objective needs one.
     fn evaluate_group(
         &self,
         kernel: Kernel,
         xs: &[Design],
+        seats: Option<(&[std::result::Result<SeatParams, String>], f64)>,
         tables: &[Result<CaseInputs>],
     ) -> Vec<ScenarioValue> {
         let [lo, hi] = self.stroke_band;
@@ -268,22 +332,37 @@ impl RoadScenario {
                 strokes_mm: [f64::NAN; 4],
                 failure: None,
                 control: None,
+                seat: None,
             })
             .collect();
         // The struts of each design; `None` once a design is out (bad
-        // design, no equilibrium, failed run).
+        // design or seat, no equilibrium, failed run).
         let mut struts: Vec<Option<Struts>> = xs
             .iter()
             .zip(&mut outs)
-            .map(|(x, out)| match x.check(&self.truck, "design") {
-                Ok(()) => Some(x.struts(&self.truck.strut)),
-                Err(e) => {
-                    out.band_violation_m = FAILED_RUN_PENALTY;
-                    out.failure = Some(e.to_string());
-                    None
+            .enumerate()
+            .map(|(d, (x, out))| {
+                let checked = x.check(&self.truck, "design").map_err(|e| e.to_string());
+                let seat = seats.map_or(Ok(()), |(s, _)| {
+                    s[d].as_ref().map(|_| ()).map_err(Clone::clone)
+                });
+                match checked.and(seat) {
+                    Ok(()) => Some(x.struts(&self.truck.strut)),
+                    Err(e) => {
+                        out.band_violation_m = FAILED_RUN_PENALTY;
+                        out.failure = Some(e);
+                        None
+                    }
                 }
             })
             .collect();
+        // The seat of design `d`'s lane.
+        let seat_of = |d: usize| -> Option<&SeatParams> {
+            match seats {
+                Some((s, _)) => s[d].as_ref().ok(),
+                None => self.seat.as_ref(),
+            }
+        };
         let mut stats: Vec<Vec<Statistics>> = vec![vec![]; xs.len()];
         for (c, (case, table)) in self.scenario.cases.iter().zip(tables).enumerate() {
             let mut lanes: Vec<Lane> = vec![];
@@ -323,11 +402,10 @@ impl RoadScenario {
             let models: Vec<&Model> = lanes.iter().map(|l| &l.model).collect();
             let states: Vec<&State> = lanes.iter().map(|l| &l.y0).collect();
             let batch = Model::side_by_side(&models);
-            let seats = self
-                .seat
-                .as_ref()
-                .map(|p| SeatLanes::side_by_side(&vec![p.clone(); lanes.len()]));
-            let ride = seats
+            let lane_seats: Option<Vec<SeatParams>> =
+                lanes.iter().map(|l| seat_of(l.design).cloned()).collect();
+            let seat_lanes = lane_seats.map(|s| SeatLanes::side_by_side(&s));
+            let ride = seat_lanes
                 .as_ref()
                 .zip(inputs.pan.as_ref())
                 .map(|(seats, wk)| BatchSeats { seats, wk });
@@ -372,11 +450,19 @@ impl RoadScenario {
                 out.objectives = objectives;
                 out.strokes_mm = strokes;
                 out.band_violation_m = violation;
+                out.seat = seat_of(d).map(|p| seat_value(&stats[d], p));
             }
             if !out.band_violation_m.is_finite() {
                 out.band_violation_m = FAILED_RUN_PENALTY;
             }
             out.violation_m = out.band_violation_m;
+            if let (Some((_, allowance)), Some(v)) = (seats, out.seat) {
+                out.violation_m += if v.stop_penetration_mm.is_finite() {
+                    (v.stop_penetration_mm * 1e-3 - allowance).max(0.0)
+                } else {
+                    FAILED_RUN_PENALTY
+                };
+            }
         }
         outs
     }
@@ -405,6 +491,28 @@ fn seat_a_v(stats: &[Statistics]) -> f64 {
         sum += (0..3).map(|i| k[i] * k[i] * c[i]).sum::<f64>();
     }
     (sum / n.max(1) as f64).sqrt()
+}
+
+/// The seat's travel over the runs: the most travel used and how far the
+/// seat went into its end-stop bumpers beyond the free travel `p.free`
+/// (mm); infinite if a run had no seat.
+fn seat_value(stats: &[Statistics], p: &SeatParams) -> SeatValue {
+    let mut v = SeatValue {
+        travel_used_mm: 0.0,
+        stop_penetration_mm: 0.0,
+    };
+    for s in stats {
+        let Some(r) = &s.seat_ride else {
+            return SeatValue {
+                travel_used_mm: f64::INFINITY,
+                stop_penetration_mm: f64::INFINITY,
+            };
+        };
+        v.travel_used_mm = v.travel_used_mm.max(r.travel_used_m() * 1e3);
+        let beyond = r.compression_max_m.max(r.extension_max_m) - p.free;
+        v.stop_penetration_mm = v.stop_penetration_mm.max(beyond.max(0.0) * 1e3);
+    }
+    v
 }
 
 /// The seat pan's `Wk` r.m.s. `a_w` over the runs (ISO 2631-1 6.4.2):

@@ -38,6 +38,23 @@ pub struct ScenarioValue {
     /// absent for a passive design.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub control: Option<ControlValue>,
+    /// The seat's travel on this scenario, when objective 1 is taken at
+    /// the seat pan; absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seat: Option<SeatValue>,
+}
+
+/// What the seat's runs on a scenario show of its travel (docs/wbv.md,
+/// "Tuning the seat").
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeatValue {
+    /// Travel used, from the largest extension to the largest compression,
+    /// the largest over the runs (mm).
+    pub travel_used_mm: f64,
+    /// How far the seat went into its end-stop bumpers beyond the free
+    /// travel, the largest over the runs and both ends (mm; 0: it never
+    /// touched a stop).
+    pub stop_penetration_mm: f64,
 }
 
 /// What a controlled design's run adds to its values on a scenario
@@ -61,6 +78,7 @@ impl ScenarioValue {
             strokes_mm: [f64::NAN; 4],
             failure: Some("not run: interrupted".into()),
             control: None,
+            seat: None,
         }
     }
 

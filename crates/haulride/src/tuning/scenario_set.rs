@@ -494,7 +494,7 @@ impl RawSet {
                     file,
                     "cabin_objective",
                     c,
-                    "must be \"unweighted\", \"weighted\" or \"a_v\"",
+                    "must be \"unweighted\", \"weighted\", \"a_v\" or \"seat-aw\"",
                 )
             })?,
             None => paper.cabin_objective,

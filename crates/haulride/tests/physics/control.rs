@@ -491,7 +491,8 @@ fn the_control_section_of_a_truck_file() {
 /// A design file may carry a controller beside the strut values.
 #[test]
 fn a_design_file_with_a_control_block() {
-    use haulride::control::design::{read_design_file, ControlDesign};
+    use haulride::control::design::ControlDesign;
+    use haulride::input::design_file::DesignFile;
     let dir = std::env::temp_dir().join(format!("haulride-ctl-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("d.json");
@@ -500,9 +501,10 @@ fn a_design_file_with_a_control_block() {
         r#"{"D_dvf_mm": 5.0, "control": {"kind": "active", "law": {"beta_sky": [9, 7]}}}"#,
     )
     .unwrap();
-    let (d, c) = read_design_file(&path).unwrap();
-    assert_eq!(d.get("D_dvf_mm"), Some(5.0));
-    match c {
+    let file = DesignFile::read(&path).unwrap();
+    assert_eq!(file.struts.get("D_dvf_mm"), Some(5.0));
+    assert_eq!(file.seat, None);
+    match file.control {
         Some(ControlDesign::Active(a)) => assert_eq!(a.law.beta_sky, [9.0, 7.0]),
         other => panic!("{other:?}"),
     }
@@ -511,7 +513,7 @@ fn a_design_file_with_a_control_block() {
         r#"{"D_dvf_mm": 5.0, "control": {"kind": "active", "lawz": 1}}"#,
     )
     .unwrap();
-    let e = read_design_file(&path).unwrap_err().to_string();
+    let e = DesignFile::read(&path).unwrap_err().to_string();
     assert!(e.contains("d.json") && e.contains("lawz"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

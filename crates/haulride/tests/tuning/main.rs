@@ -6,3 +6,4 @@ mod problem;
 mod robust;
 mod screening;
 mod seat;
+mod seat_tuning;

@@ -7,7 +7,7 @@ mod seat;
 mod spec;
 mod validate;
 
-pub use seat::{OccupantModel, SeatSpec, SeatSpring};
+pub use seat::{OccupantModel, SeatSetting, SeatSpec, SeatSpring};
 
 pub use spec::{
     Axles, Cabin, Chassis, Geometry, Hydraulics, OptimisationBounds, Payload, StrutSpec, Struts,

@@ -115,3 +115,35 @@ impl SeatSpec {
         }
     }
 }
+
+/// The two seat values a design may set beside its strut values (the
+/// `seat` block of a design file, the seat variables of `optimize
+/// --seat`): the suspension's natural frequency and damping ratio. The
+/// rest of the seat is the truck's `[seat]` section.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeatSetting {
+    /// Natural frequency with the seated mass, at mid-ride (Hz).
+    pub f_n_hz: f64,
+    /// Damping ratio of the shock absorber.
+    pub zeta: f64,
+}
+
+impl SeatSetting {
+    /// The setting of `seat`.
+    pub fn of(seat: &SeatSpec) -> SeatSetting {
+        SeatSetting {
+            f_n_hz: seat.f_n_hz,
+            zeta: seat.zeta,
+        }
+    }
+
+    /// `seat` with this setting.
+    pub fn applied_to(&self, seat: &SeatSpec) -> SeatSpec {
+        SeatSpec {
+            f_n_hz: self.f_n_hz,
+            zeta: self.zeta,
+            ..seat.clone()
+        }
+    }
+}
