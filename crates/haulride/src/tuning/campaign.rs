@@ -694,6 +694,36 @@ fn spread_along_cabin(front: &ParetoFront, n: usize) -> Vec<Design> {
         .collect()
 }
 
+/// The members of `front` [`spread_along_cabin`] picks.
+pub(super) fn spread_rows(front: &ParetoFront, n: usize) -> Vec<&Individual> {
+    spread_indices(front, n)
+        .into_iter()
+        .map(|i| &front.members[i])
+        .collect()
+}
+
+/// The row of `front` that is the key point `m` (same strut values and
+/// objectives), whose vector carries what a key point's eight values do
+/// not (a controller's or a seat's values).
+pub(super) fn row_of<'f>(front: &'f ParetoFront, m: &FrontMember) -> Option<&'f Individual> {
+    front.members.iter().find(|f| {
+        Design::from_slice(&f.x) == Some(m.x) && f.evaluation.objectives[..3] == m.objectives[..]
+    })
+}
+
+/// A `front_holdout` row: a design file's object `o` with its held-out
+/// summary `held`.
+pub(super) fn holdout_row(
+    mut o: serde_json::Map<String, serde_json::Value>,
+    held: &RoadSummary,
+) -> serde_json::Value {
+    o.insert(
+        "holdout".into(),
+        serde_json::to_value(held).unwrap_or_default(),
+    );
+    serde_json::Value::Object(o)
+}
+
 /// The members of `front` [`spread_along_cabin`] picks, by index.
 pub(super) fn spread_indices(front: &ParetoFront, n: usize) -> Vec<usize> {
     let mut order: Vec<usize> = (0..front.members.len()).collect();

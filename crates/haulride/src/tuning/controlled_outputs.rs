@@ -6,11 +6,11 @@
 //! `simulate --design` take, and the controller's section of
 //! `keypoints.md`.
 
-use super::campaign::{spread_indices, TuningStudy};
+use super::campaign::{holdout_row, row_of, spread_rows, TuningStudy};
 use super::controlled::{evaluate_controlled_set, ControlledProblem, CONTROL_EXTRA_NAMES};
 use super::evaluator::Evaluator;
 use super::holdout::{road_summaries, PointRoads, RoadSummary};
-use super::keypoints::{FrontMember, KeyPoints};
+use super::keypoints::KeyPoints;
 use super::spec::ScenarioSpec;
 use crate::control::design::ControlDesign;
 use crate::error::{Error, Result};
@@ -44,13 +44,6 @@ pub struct ControlledKeyPoints {
     /// R, O, A, B, C on the training scenarios and the held-out roads.
     pub roads: Vec<PointRoads>,
     variables: Vec<&'static str>,
-}
-
-/// The row of `front` that is `m` (same strut values and objectives).
-fn row_of<'f>(front: &'f ParetoFront, m: &FrontMember) -> Option<&'f haulride_optim::Individual> {
-    front.members.iter().find(|f| {
-        Design::from_slice(&f.x) == Some(m.x) && f.evaluation.objectives[..3] == m.objectives[..]
-    })
 }
 
 /// Controlled designs over `spec`'s scenarios (no racing, margin 0), each
@@ -163,10 +156,7 @@ impl ControlledKeyPoints {
         front: &ParetoFront,
         n: usize,
     ) -> Result<Vec<Value>> {
-        let rows: Vec<&haulride_optim::Individual> = spread_indices(front, n)
-            .into_iter()
-            .map(|i| &front.members[i])
-            .collect();
+        let rows = spread_rows(front, n);
         if rows.is_empty() {
             return Ok(vec![]);
         }
@@ -176,14 +166,7 @@ impl ControlledKeyPoints {
         Ok(designs
             .iter()
             .zip(held)
-            .map(|((x, control), h)| {
-                let mut o = design_file(x, control);
-                o.insert(
-                    "holdout".into(),
-                    serde_json::to_value(&h).unwrap_or_default(),
-                );
-                Value::Object(o)
-            })
+            .map(|((x, control), h)| holdout_row(design_file(x, control), &h))
             .collect())
     }
 

@@ -5,10 +5,10 @@
 //! `C.json` with their `seat` blocks, and the seats' section of
 //! `keypoints.md`.
 
-use super::campaign::{spread_indices, TuningStudy};
+use super::campaign::{holdout_row, row_of, spread_rows, TuningStudy};
 use super::evaluator::Evaluator;
 use super::holdout::{PointRoads, RoadSummary};
-use super::keypoints::{FrontMember, KeyPoints};
+use super::keypoints::KeyPoints;
 use super::seated::{evaluate_seated_set, SeatedProblem, SEAT_EXTRA_NAMES, SEAT_VARIABLES};
 use super::spec::ScenarioSpec;
 use crate::error::{Error, Result};
@@ -63,13 +63,6 @@ fn seated_summaries(
         .iter()
         .map(|o| RoadSummary::of(&ev, &o.outcome))
         .collect())
-}
-
-/// The row of `front` that is `m` (same strut values and objectives).
-fn row_of<'f>(front: &'f ParetoFront, m: &FrontMember) -> Option<&'f haulride_optim::Individual> {
-    front.members.iter().find(|f| {
-        Design::from_slice(&f.x) == Some(m.x) && f.evaluation.objectives[..3] == m.objectives[..]
-    })
 }
 
 impl SeatedKeyPoints {
@@ -150,10 +143,7 @@ impl SeatedKeyPoints {
         front: &ParetoFront,
         n: usize,
     ) -> Result<Vec<Value>> {
-        let rows: Vec<&haulride_optim::Individual> = spread_indices(front, n)
-            .into_iter()
-            .map(|i| &front.members[i])
-            .collect();
+        let rows = spread_rows(front, n);
         if rows.is_empty() {
             return Ok(vec![]);
         }
@@ -163,14 +153,7 @@ impl SeatedKeyPoints {
         Ok(designs
             .iter()
             .zip(held)
-            .map(|((x, seat), h)| {
-                let mut o = design_file(x, &SeatSetting::of(seat));
-                o.insert(
-                    "holdout".into(),
-                    serde_json::to_value(&h).unwrap_or_default(),
-                );
-                Value::Object(o)
-            })
+            .map(|((x, seat), h)| holdout_row(design_file(x, &SeatSetting::of(seat)), &h))
             .collect())
     }
 
