@@ -80,6 +80,19 @@ pub fn read_designs(path: &Path) -> haulride::error::Result<Vec<(u64, Design)>> 
         .map_err(|e| parse_err(e.to_string()))?
         .clone();
     let semicolons = header.len() == 1 && header.get(0).is_some_and(|h| h.contains(';'));
+    // The rows of a seated run carry seats that this evaluation of strut
+    // values with the truck's seat would silently drop.
+    if let Some(k) = haulride::tuning::SEAT_VARIABLES
+        .iter()
+        .map(|v| v.key)
+        .find(|k| header.iter().any(|h| h == *k))
+    {
+        return Err(parse_err(format!(
+            "line 1: the column `{k}` holds a seat of `optimize --seat`, which eval-batch does \
+             not apply (it runs the truck's own seat): evaluate such a design from its design \
+             file with `haulride evaluate --design O.json`"
+        )));
+    }
     let columns = DESIGN_KEYS
         .iter()
         .map(|k| {

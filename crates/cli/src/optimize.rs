@@ -70,9 +70,11 @@ pub struct Args {
     /// Tune the driver's seat with the struts: its natural frequency and
     /// damping ratio join the eight strut values, objective 1 is the seat
     /// pan's a_w (`--cabin-objective seat-aw`, the default with it), and a
-    /// design is feasible only if the seat stays off its end stops on
-    /// every training run (docs/wbv.md, "Tuning the seat"). The truck needs
-    /// a `[seat]` section (the preset has one).
+    /// design is feasible only if the seat goes no deeper into its end-stop
+    /// bumpers than `--seat-stop-mm` on every training run, by default
+    /// their length: it may compress them, not bottom through them
+    /// (docs/wbv.md, "Tuning the seat"). The truck needs a `[seat]` section
+    /// (the preset has one).
     #[arg(long)]
     seat: bool,
     /// With --seat: how far the seat may go into its end-stop bumpers (mm,
@@ -156,6 +158,16 @@ impl Target {
     fn build(name: &str, a: &Args) -> Result<Target> {
         if name == SUSPENSION_PROBLEM {
             let t = a.truck.read()?;
+            if a.seat && t.seat.is_none() {
+                return Err(haulride::error::Error::invalid(
+                    a.truck.label(),
+                    "[seat]",
+                    "missing",
+                    "--seat tunes the truck's suspended seat: the truck file needs a [seat] \
+                     section (the preset's is in docs/wbv.md)",
+                )
+                .into());
+            }
             let scenarios = seat_scenarios(a)?;
             crate::common::check_seat_objective(&t, &a.truck.label(), scenarios.cabin())?;
             let mut study = TuningStudy::with_scenarios(
@@ -186,6 +198,7 @@ impl Target {
                 .screen_step_ms
                 .map(|v| ("--screen-step-ms", v.to_string())))
             .or(a.seat.then(|| ("--seat", "on".to_string())))
+            .or(a.seat_stop_mm.map(|v| ("--seat-stop-mm", v.to_string())))
         {
             return Err(CliError::usage(
                 flag,
@@ -308,6 +321,9 @@ fn seat_scenarios(a: &Args) -> Result<crate::scenarios::ScenarioArgs> {
     }
     if a.seat {
         match scenarios.cabin_objective {
+            // A scenario file owns the objective; without one, --seat asks
+            // for the pan's.
+            None if scenarios.scenarios.is_some() => {}
             None => scenarios.cabin_objective = Some(crate::options::CabinChoice::SeatAw),
             Some(c) if CabinObjective::from(c) != CabinObjective::SeatAw => {
                 return Err(CliError::usage(
@@ -513,10 +529,19 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
     }
     if let Some(mm) = a.seat_stop_mm {
         // The stored run's allowance, resolved on its own truck's seat.
-        let seat = ctx.truck()?.seat;
-        let stored = match (ctx.seat, seat) {
+        let stored = match (ctx.seat, ctx.truck()?.seat) {
             (Some(t), Some(s)) => t.allowance_mm(&s),
-            _ => 0.0,
+            _ => {
+                return Err(CliError::usage(
+                    "--seat-stop-mm",
+                    mm,
+                    format!(
+                        "the run in {} keeps the truck's own seat, with no seat-travel \
+                         constraint; leave the option out to continue it",
+                        dir.display()
+                    ),
+                ))
+            }
         };
         same(dir, "--seat-stop-mm", Some(mm), stored)?;
     }
@@ -552,7 +577,13 @@ fn check_resume_options(a: &Args, dir: &Path, cp: &Checkpoint) -> Result<()> {
             ),
             None => format!("the single road of seed {}", ctx.scenario.road_seed),
         };
-        let training = training_spec(&a.scenarios, &a.spec, a.no_racing)?;
+        // Without --cabin-objective, the scenarios given are those of the
+        // stored run's objective (a seated run's seat-aw included).
+        let mut scenarios = a.scenarios.clone();
+        if scenarios.cabin_objective.is_none() {
+            scenarios.cabin_objective = Some(ctx.scenario.cabin_objective.into());
+        }
+        let training = training_spec(&scenarios, &a.spec, a.no_racing)?;
         let holdout = a.holdout.seeds()?;
         let holdout_differs = holdout.is_some() && holdout != ctx.holdout_seeds;
         let training_differs = flag != "--holdout-seeds" && training != ctx.robust;

@@ -72,6 +72,17 @@ impl From<CabinChoice> for CabinObjective {
     }
 }
 
+impl From<CabinObjective> for CabinChoice {
+    fn from(c: CabinObjective) -> Self {
+        match c {
+            CabinObjective::Unweighted => CabinChoice::Unweighted,
+            CabinObjective::Weighted => CabinChoice::Weighted,
+            CabinObjective::AV => CabinChoice::AV,
+            CabinObjective::SeatAw => CabinChoice::SeatAw,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -176,6 +176,23 @@ pub(crate) fn design_o(
         message: e.to_string(),
     })?;
     same_truck_as_keypoints(path, &v, truck)?;
+    // Only the eight strut values are taken from here: a key point that
+    // carries more would silently lose it.
+    for block in ["seat", "control"] {
+        if v.get("O").and_then(|o| o.get(block)).is_some() {
+            return Err(Error::invalid(
+                path.display().to_string(),
+                format!("O.{block}"),
+                "present",
+                format!(
+                    "key point O carries a `{block}` block that --keypoints does not apply: \
+                     give its design file (O.json beside keypoints.json) with --designs or \
+                     --design"
+                ),
+            )
+            .into());
+        }
+    }
     let o = haulride::paper::data::key_point(&v, "O")
         .and_then(|k| k.x)
         .ok_or_else(|| {

@@ -138,6 +138,29 @@ fn the_seat_is_tuned_with_the_struts_and_its_design_files_evaluate_to_their_rows
         .as_f64()
         .unwrap();
     assert!(pen <= 10.0, "{pen}");
+    // The seat is not silently dropped where only strut values are taken.
+    let out = dir.join("sweep-out");
+    let (code, _, err) = haulride(&[
+        "sweep",
+        "--keypoints",
+        dir.join("keypoints.json").to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("O.seat") && err.contains("O.json"), "{err}");
+    let (code, _, err) = haulride(&[
+        "eval-batch",
+        "--designs",
+        dir.join("pareto.csv").to_str().unwrap(),
+        "--out",
+        dir.join("batch.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("seat_fn_hz") && err.contains("--design"),
+        "{err}"
+    );
     // --resume keeps the constraint it was started with (the preset's
     // 10 mm bumpers).
     let (code, _, err) = haulride(&["optimize", "--resume", d, "--seat-stop-mm", "5"]);
@@ -182,11 +205,15 @@ fn seat_tuning_refuses_what_it_cannot_honour() {
     // A scenario file owns the objective: one asked for beside it must agree.
     let inputs = empty_dir("seat-refused-inputs");
     let floor = inputs.join("floor.toml");
-    std::fs::write(&floor, "seeds = \"1-2\"\nduration_s = 4\n").unwrap();
+    std::fs::write(
+        &floor,
+        "seeds = \"1-2\"\nduration_s = 4\nmanoeuvres = \"none\"\n",
+    )
+    .unwrap();
     let f = floor.to_str().unwrap();
     refused(
         &["--seat", "--scenarios", f],
-        &[f, "cabin_objective", "seat-aw", "unweighted"],
+        &["--seat", "cabin_objective = \"seat-aw\"", "unweighted"],
     );
     refused(
         &["--cabin-objective", "weighted", "--scenarios", f],
@@ -212,5 +239,63 @@ fn seat_tuning_refuses_what_it_cannot_honour() {
     let (code, _, err) = haulride(&["optimize", "--resume", d, "--seat"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--seat") && err.contains("own seat"), "{err}");
+    let (code, _, err) = haulride(&["optimize", "--resume", d, "--seat-stop-mm", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("--seat-stop-mm") && err.contains("own seat"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+    refused(
+        &["--problem", "zdt1", "--seat-stop-mm", "3"],
+        &["--seat-stop-mm", "zdt1"],
+    );
+    // A truck without a seat: the message is about --seat.
+    let preset =
+        read(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/cat775.toml"));
+    let start = preset.find("\n[seat]").unwrap();
+    let end = start + 1 + preset[start + 1..].find("\n[").unwrap();
+    let inputs = empty_dir("seat-refused-truck");
+    let seatless = inputs.join("seatless.toml");
+    std::fs::write(&seatless, format!("{}{}", &preset[..start], &preset[end..])).unwrap();
+    let t = seatless.to_str().unwrap();
+    refused(&["--seat", "--truck", t], &[t, "[seat]", "--seat"]);
+    let _ = std::fs::remove_dir_all(inputs);
+}
+
+/// A seated run over several roads stopped after a generation continues
+/// with the options it was started with repeated beside `--resume`.
+#[test]
+fn a_seated_run_resumes_with_its_options_repeated() {
+    let dir = fresh_dir("seat-resume");
+    let d = dir.to_str().unwrap();
+    let start = |extra: &[&str]| {
+        let mut args = vec![
+            "optimize",
+            "--seat",
+            "--road-seeds",
+            "1-2",
+            "--holdout-front",
+            "0",
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        haulride(&args)
+    };
+    let (code, _, err) = start(&[
+        "--pop",
+        "8",
+        "--gens",
+        "3",
+        "--out",
+        d,
+        "--stop-after-gen",
+        "1",
+    ]);
+    assert_eq!(code, 130, "{err}");
+    let (code, _, err) = start(&["--resume", d]);
+    assert_eq!(code, 0, "{err}");
+    let history = read(&dir.join("history.csv"));
+    assert_eq!(history.lines().count(), 4, "{history}");
     let _ = std::fs::remove_dir_all(dir);
 }

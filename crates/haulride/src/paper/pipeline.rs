@@ -345,6 +345,17 @@ impl<'a> Stages<'a> {
     }
 }
 
+/// The observer's answer after a generation, or [`Flow::Stop`] if a stop
+/// was asked for ([`crate::stop::requested`]): the campaign ends there with
+/// its checkpoint written, whoever asked.
+fn stop_or(flow: Flow) -> Flow {
+    if crate::stop::requested() {
+        Flow::Stop
+    } else {
+        flow
+    }
+}
+
 /// An observer that ignores everything.
 pub struct Silent;
 
@@ -498,7 +509,8 @@ pub fn run_study(
         }
     };
     let campaign_files = study.campaign_files(&opt_dir);
-    let mut on_generation = |row: &HistoryRow, gens: usize| stages.observer.generation(row, gens);
+    let mut on_generation =
+        |row: &HistoryRow, gens: usize| stop_or(stages.observer.generation(row, gens));
     if drive(&mut campaign, &campaign_files, &mut on_generation)? == Ending::Stopped {
         return Ok(None);
     }
@@ -765,7 +777,8 @@ fn run_controlled(
         None => Campaign::start(problem, run.campaign.clone(), study.hypervolume_fn())?,
     };
     let campaign_files = study.campaign_files(run.dir);
-    let mut on_generation = |row: &HistoryRow, gens: usize| stages.observer.generation(row, gens);
+    let mut on_generation =
+        |row: &HistoryRow, gens: usize| stop_or(stages.observer.generation(row, gens));
     if drive(&mut campaign, &campaign_files, &mut on_generation)? == Ending::Stopped {
         return Ok(None);
     }

@@ -98,9 +98,11 @@ pub struct SeatedDesignOutcome {
     pub outcome: DesignOutcome,
     /// The seat's setting.
     pub seat: SeatSetting,
-    /// The most travel used on a scenario that ran (mm).
+    /// The most travel used on a scenario that ran to its end (mm; NaN if
+    /// none did).
     pub travel_used_mm: f64,
-    /// The deepest end-stop penetration on a scenario that ran (mm).
+    /// The deepest end-stop penetration on a scenario that ran to its end
+    /// (mm; NaN if none did).
     pub stop_penetration_mm: f64,
 }
 
@@ -129,17 +131,22 @@ pub fn evaluate_seated_set(
         .into_iter()
         .zip(designs)
         .map(|(outcome, (_, seat))| {
-            let values: Vec<_> = outcome
+            // The scenarios that ran and carry the seat's travel (a failed
+            // run has none); no such scenario: not a number.
+            let values: Vec<[f64; 2]> = outcome
                 .scenarios
                 .iter()
                 .flatten()
-                .map(|s| {
-                    s.seat.map_or([f64::INFINITY; 2], |v| {
-                        [v.travel_used_mm, v.stop_penetration_mm]
-                    })
-                })
+                .filter_map(|s| s.seat)
+                .map(|v| [v.travel_used_mm, v.stop_penetration_mm])
                 .collect();
-            let most = |i: usize| values.iter().map(|v| v[i]).fold(0.0, f64::max);
+            let most = |i: usize| {
+                values
+                    .iter()
+                    .map(|v| v[i])
+                    .reduce(f64::max)
+                    .unwrap_or(f64::NAN)
+            };
             SeatedDesignOutcome {
                 travel_used_mm: most(0),
                 stop_penetration_mm: most(1),
