@@ -94,6 +94,16 @@ fn the_seat_is_tuned_with_the_struts_and_its_design_files_evaluate_to_their_rows
         md.contains("Seats of the key points") && md.contains("no deeper than 10 mm"),
         "{md}"
     );
+    // R's own seat is held to the same constraint: the note says so exactly
+    // when its training roads take it deeper than the allowance.
+    let r_depth = k["R"]["training"]["seat"]["stop_penetration_mm"]["max"]
+        .as_f64()
+        .unwrap();
+    assert_eq!(
+        md.contains("R's own seat goes"),
+        r_depth > 10.0,
+        "{r_depth}: {md}"
+    );
     // O.json carries the seat: `evaluate` with it on the training roads
     // gives O's row.
     let o = dir.join("O.json");

@@ -186,6 +186,21 @@ impl SeatedKeyPoints {
              (`haulride simulate --design O.json`). R is the truck's own seat. A design is \
              feasible only if its seat {rule} on every training run.\n"
         );
+        // R, the truck's own seat, held to the same constraint.
+        let r_depth = self
+            .roads
+            .iter()
+            .find(|r| r.point == "R")
+            .and_then(|r| r.training.seat)
+            .map(|v| v.stop_penetration_mm.max);
+        if let Some(depth) = r_depth.filter(|d| *d > self.stop_allowance_mm) {
+            let _ = writeln!(
+                s,
+                "Note: R's own seat goes {depth:.1} mm into its bumpers on the training roads \
+                 (allowed: {} mm), so R fails the seat-travel constraint.\n",
+                self.stop_allowance_mm
+            );
+        }
         let names: Vec<&str> = std::iter::once("R")
             .chain(self.points.iter().map(|p| p.name))
             .collect();
