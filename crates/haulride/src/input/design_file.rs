@@ -12,7 +12,7 @@
 
 use crate::control::design::ControlDesign;
 use crate::error::{Error, Result};
-use crate::input::design::{PartialDesign, DESIGN_KEYS};
+use crate::input::design::{Design, PartialDesign, DESIGN_KEYS};
 use crate::input::truck::{check_seat, SeatSetting, TruckSpec};
 use std::path::Path;
 
@@ -73,6 +73,40 @@ impl DesignFile {
             control,
             seat,
         })
+    }
+
+    /// The design file of the complete design `x` with its blocks.
+    pub fn of(x: &Design, control: Option<ControlDesign>, seat: Option<SeatSetting>) -> DesignFile {
+        DesignFile {
+            struts: PartialDesign::complete(x),
+            control,
+            seat,
+        }
+    }
+
+    /// The file's JSON object, as [`DesignFile::read`] reads it: the strut
+    /// values by key and the blocks given.
+    pub fn to_json(&self) -> serde_json::Map<String, serde_json::Value> {
+        let mut o = match serde_json::to_value(&self.struts) {
+            Ok(serde_json::Value::Object(o)) => o,
+            _ => serde_json::Map::new(),
+        };
+        if let Some(c) = &self.control {
+            o.insert(
+                "control".into(),
+                serde_json::to_value(c).unwrap_or_default(),
+            );
+        }
+        if let Some(s) = &self.seat {
+            o.insert("seat".into(), serde_json::to_value(s).unwrap_or_default());
+        }
+        o
+    }
+
+    /// Writes the file to `path` (atomically).
+    pub fn write(&self, path: &Path) -> Result<()> {
+        haulride_io::write_json(path, &serde_json::Value::Object(self.to_json()))?;
+        Ok(())
     }
 
     /// `truck` with this design: its struts, its controller and its seat

@@ -18,7 +18,7 @@ use super::rk4::{LaneObserver, LaneStep};
 use super::stats::{AxisLanes, AxisSums};
 use crate::comfort::WeightingFilter;
 use crate::lanes::{Lanes, MAX_LANES};
-use crate::model::seat::{SeatLanes, SeatState, SEAT_STATES};
+use crate::model::seat::{SeatLanes, SeatState, SeatStep, SEAT_STATES};
 use crate::model::{N_DOF, N_STATE};
 use serde::Serialize;
 
@@ -83,6 +83,9 @@ pub struct SeatRide<'s, V> {
     state: SeatState<V>,
     /// The floor's acceleration at the four stages of the current step.
     floor: [V; 4],
+    /// The seats at the current step's start, as `observe` viewed them
+    /// (the first RK4 stage of the seat's step).
+    start: SeatStep<V>,
     pan: Option<AxisLanes<V>>,
     compression_max: V,
     extension_max: V,
@@ -110,6 +113,7 @@ impl<'s, V: Lanes> SeatRide<'s, V> {
             point,
             state: seats.rest(),
             floor: [zero; 4],
+            start: seats.view(&seats.rest()),
             pan: wk.map(AxisLanes::new),
             compression_max: zero,
             extension_max: zero,
@@ -186,6 +190,7 @@ impl<V: Lanes, I> LaneObserver<V, I> for SeatRide<'_, V> {
     fn observe(&mut self, s: &LaneStep<'_, V, I>) {
         self.floor[0] = self.floor_accel(&s.accel[..3]);
         let v = self.seats.view(&self.state);
+        self.start = v;
         if let Some(p) = &mut self.pan {
             p.push(v.pan_accel);
         }
@@ -211,7 +216,9 @@ impl<V: Lanes, I> LaneObserver<V, I> for SeatRide<'_, V> {
     fn stage(&mut self, j: usize, rate: &[V; N_STATE], dt: f64) {
         self.floor[j - 1] = self.floor_accel(&rate[N_DOF..N_DOF + 3]);
         if j == 4 {
-            self.seats.step(&mut self.state, self.floor, dt);
+            // The step starts from the states `observe` viewed.
+            self.seats
+                .step_from(&mut self.state, &self.start, self.floor, dt);
             let mut probe = V::splat(0.0);
             for v in &self.state {
                 probe = probe + *v;

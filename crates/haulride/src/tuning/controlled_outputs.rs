@@ -15,6 +15,7 @@ use super::spec::ScenarioSpec;
 use crate::control::design::ControlDesign;
 use crate::error::{Error, Result};
 use crate::input::design::Design;
+use crate::input::design_file::DesignFile;
 use haulride_optim::ParetoFront;
 use serde_json::{json, Map, Value};
 use std::fmt::Write;
@@ -174,8 +175,8 @@ impl ControlledKeyPoints {
     /// strut values and the `control` block, a design file.
     pub fn write_design_files(&self, dir: &Path) -> Result<()> {
         for p in &self.points {
-            let o = design_file(&p.design, &p.control);
-            haulride_io::write_json(dir.join(format!("{}.json", p.name)), &Value::Object(o))?;
+            DesignFile::of(&p.design, Some(p.control.clone()), None)
+                .write(&dir.join(format!("{}.json", p.name)))?;
         }
         Ok(())
     }
@@ -235,13 +236,5 @@ type SummaryValue = fn(&RoadSummary) -> Option<f64>;
 /// A design file's object: the eight strut values by key and the
 /// `control` block.
 fn design_file(x: &Design, control: &ControlDesign) -> Map<String, Value> {
-    let mut o = Map::new();
-    for (v, value) in x.named() {
-        o.insert(v.key.to_string(), json!(value));
-    }
-    o.insert(
-        "control".into(),
-        serde_json::to_value(control).unwrap_or_default(),
-    );
-    o
+    DesignFile::of(x, Some(control.clone()), None).to_json()
 }

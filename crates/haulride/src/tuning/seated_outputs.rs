@@ -13,6 +13,7 @@ use super::seated::{evaluate_seated_set, SeatedProblem, SEAT_EXTRA_NAMES, SEAT_V
 use super::spec::ScenarioSpec;
 use crate::error::{Error, Result};
 use crate::input::design::Design;
+use crate::input::design_file::DesignFile;
 use crate::input::truck::{SeatSetting, SeatSpec};
 use haulride_optim::ParetoFront;
 use serde_json::{json, Map, Value};
@@ -153,7 +154,7 @@ impl SeatedKeyPoints {
         Ok(designs
             .iter()
             .zip(held)
-            .map(|((x, seat), h)| holdout_row(design_file(x, &SeatSetting::of(seat)), &h))
+            .map(|((x, seat), h)| holdout_row(design_file(x, SeatSetting::of(seat)), &h))
             .collect())
     }
 
@@ -162,8 +163,8 @@ impl SeatedKeyPoints {
     /// --design` and `simulate --design` take.
     pub fn write_design_files(&self, dir: &Path) -> Result<()> {
         for p in &self.points {
-            let o = design_file(&p.design, &p.seat);
-            haulride_io::write_json(dir.join(format!("{}.json", p.name)), &Value::Object(o))?;
+            DesignFile::of(&p.design, None, Some(p.seat))
+                .write(&dir.join(format!("{}.json", p.name)))?;
         }
         Ok(())
     }
@@ -266,11 +267,6 @@ fn insert_seat(o: &mut Map<String, Value>, seat: &SeatSetting) {
 
 /// A design file's object: the eight strut values by key and the `seat`
 /// block.
-fn design_file(x: &Design, seat: &SeatSetting) -> Map<String, Value> {
-    let mut o = Map::new();
-    for (v, value) in x.named() {
-        o.insert(v.key.to_string(), json!(value));
-    }
-    insert_seat(&mut o, seat);
-    o
+fn design_file(x: &Design, seat: SeatSetting) -> Map<String, Value> {
+    DesignFile::of(x, None, Some(seat)).to_json()
 }

@@ -29,6 +29,10 @@ pub struct SeatStep<V> {
     pub on_bump: V,
     /// 1 while the rebound (extension) stop is engaged, else 0.
     pub on_rebound: V,
+    /// Absolute vertical acceleration of the moving occupant mass (m/s^2):
+    /// with `pan_accel`, what the first RK4 stage of a step from these
+    /// states needs ([`SeatLanes::step_from`]).
+    pub occupant_accel: V,
 }
 
 /// Up to [`MAX_LANES`] seats side by side: every constant of the
@@ -181,7 +185,14 @@ impl SeatLanes {
     /// absolute vertical acceleration `a_floor`.
     #[inline(always)]
     pub fn rate<V: Lanes>(&self, s: &SeatState<V>, a_floor: V) -> SeatState<V> {
-        let ([a_p, a_o], _) = self.forces(s);
+        let (accel, _) = self.forces(s);
+        self.rate_of(s, accel, a_floor)
+    }
+
+    /// [`SeatLanes::rate`] from the absolute accelerations `[a_p, a_o]` at
+    /// the states `s`, computed already.
+    #[inline(always)]
+    fn rate_of<V: Lanes>(&self, s: &SeatState<V>, [a_p, a_o]: [V; 2], a_floor: V) -> SeatState<V> {
         let occupant = V::from_array(&self.occupant);
         [s[2], s[3], a_p - a_floor, (a_o - a_floor) * occupant]
     }
@@ -189,12 +200,13 @@ impl SeatLanes {
     /// What the seat shows at the states `s`.
     #[inline(always)]
     pub fn view<V: Lanes>(&self, s: &SeatState<V>) -> SeatStep<V> {
-        let ([a_p, _], [on_bump, on_rebound]) = self.forces(s);
+        let ([a_p, a_o], [on_bump, on_rebound]) = self.forces(s);
         SeatStep {
             pan_accel: a_p,
             compression: V::splat(0.0) - s[0],
             on_bump,
             on_rebound,
+            occupant_accel: a_o,
         }
     }
 
@@ -204,10 +216,26 @@ impl SeatLanes {
     /// `s + dt/6 ((k1 + 2 k2) + 2 k3 + k4)`, `2 k` as `k + k`.
     #[inline(always)]
     pub fn step<V: Lanes>(&self, s: &mut SeatState<V>, a: [V; 4], dt: f64) {
+        let start = self.view(s);
+        self.step_from(s, &start, a, dt);
+    }
+
+    /// [`SeatLanes::step`] from `start`, the [`SeatLanes::view`] of `s`
+    /// taken already (an observer of the step's start has it): the first
+    /// stage's forces are not computed again, and the step is bit for bit
+    /// that of [`SeatLanes::step`].
+    #[inline(always)]
+    pub fn step_from<V: Lanes>(
+        &self,
+        s: &mut SeatState<V>,
+        start: &SeatStep<V>,
+        a: [V; 4],
+        dt: f64,
+    ) {
         let stage = |base: &SeatState<V>, k: &SeatState<V>, h: f64| -> SeatState<V> {
             std::array::from_fn(|j| k[j].mul_add_s(h, base[j]))
         };
-        let k1 = self.rate(s, a[0]);
+        let k1 = self.rate_of(s, [start.pan_accel, start.occupant_accel], a[0]);
         let k2 = self.rate(&stage(s, &k1, 0.5 * dt), a[1]);
         let k3 = self.rate(&stage(s, &k2, 0.5 * dt), a[2]);
         let k4 = self.rate(&stage(s, &k3, dt), a[3]);
